@@ -1,0 +1,153 @@
+# lammps-mca: Movable Cellular Automata + D3Q19 lattice Boltzmann for LAMMPS
+cmake_minimum_required(VERSION 3.16)
+project(lammps-mca VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+option(MCA_WERROR "Treat warnings in lammps-mca's own code as errors" OFF)
+option(MCA_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+option(MCA_BUILD_TESTS "Build the test suite" ON)
+
+include(GNUInstallDirs)
+
+# ---------------------------------------------------------------- LAMMPS
+# The library and its public headers (Debian: liblammps-dev), plus the full source
+# header tree of exactly the same version (scripts/setup.sh fetches Debian's source).
+find_package(LAMMPS CONFIG REQUIRED)
+find_package(MPI REQUIRED COMPONENTS CXX)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+
+if(NOT LAMMPS_SOURCE_DIR)
+  execute_process(COMMAND dpkg-query -W -f=\${source:Version} liblammps0
+                  OUTPUT_VARIABLE _deb_version RESULT_VARIABLE _deb_rc ERROR_QUIET)
+  if(_deb_rc EQUAL 0 AND _deb_version)
+    if(DEFINED ENV{LAMMPS_MCA_CACHE})
+      set(_cache "$ENV{LAMMPS_MCA_CACHE}")
+    else()
+      set(_cache "$ENV{HOME}/.cache/lammps-mca")
+    endif()
+    set(_guess "${_cache}/lammps-${_deb_version}/src")
+  endif()
+  set(LAMMPS_SOURCE_DIR "${_guess}" CACHE PATH "LAMMPS source tree 'src' matching the library")
+endif()
+if(NOT EXISTS "${LAMMPS_SOURCE_DIR}/atom_vec.h" OR NOT EXISTS "${LAMMPS_SOURCE_DIR}/version.h")
+  message(FATAL_ERROR "LAMMPS source headers not found in '${LAMMPS_SOURCE_DIR}'.\n"
+    "Run scripts/setup.sh (fetches the Debian source matching liblammps0), or pass "
+    "-D LAMMPS_SOURCE_DIR=/path/to/lammps/src of the tree your LAMMPS library was built from.")
+endif()
+
+# version of the header tree (version.h: #define LAMMPS_VERSION "29 Sep 2021") as YYYYMMDD
+file(STRINGS "${LAMMPS_SOURCE_DIR}/version.h" _vline REGEX "LAMMPS_VERSION")
+string(REGEX MATCH "\"([0-9]+) ([A-Za-z]+) ([0-9]+)\"" _vmatch "${_vline}")
+set(_day ${CMAKE_MATCH_1})
+set(_mon ${CMAKE_MATCH_2})
+set(_year ${CMAKE_MATCH_3})
+set(_months Jan Feb Mar Apr May Jun Jul Aug Sep Oct Nov Dec)
+list(FIND _months "${_mon}" _mi)
+math(EXPR _mi "${_mi} + 1")
+math(EXPR MCA_LAMMPS_VERSION "${_year} * 10000 + ${_mi} * 100 + ${_day}")
+if(NOT MCA_LAMMPS_VERSION STREQUAL LAMMPS_VERSION)
+  message(FATAL_ERROR "LAMMPS header tree ${LAMMPS_SOURCE_DIR} is version ${MCA_LAMMPS_VERSION} "
+    "but the LAMMPS library found (${LAMMPS_DIR}) is version ${LAMMPS_VERSION}: they must match.")
+endif()
+
+# the installed public headers must be byte-identical to the source tree's
+get_target_property(_lmp_incs LAMMPS::lammps INTERFACE_INCLUDE_DIRECTORIES)
+foreach(_inc ${_lmp_incs})
+  file(GLOB _hdrs "${_inc}/*.h")
+  foreach(_h ${_hdrs})
+    get_filename_component(_name "${_h}" NAME)
+    file(SHA256 "${_h}" _a)
+    if(EXISTS "${LAMMPS_SOURCE_DIR}/${_name}")
+      file(SHA256 "${LAMMPS_SOURCE_DIR}/${_name}" _b)
+    else()
+      set(_b missing)
+    endif()
+    if(NOT _a STREQUAL _b)
+      message(FATAL_ERROR "Installed LAMMPS header ${_h} differs from ${LAMMPS_SOURCE_DIR}/${_name}:"
+        " the source tree is not the one the library was built from.")
+    endif()
+  endforeach()
+endforeach()
+get_target_property(_lmp_defs LAMMPS::lammps INTERFACE_COMPILE_DEFINITIONS)
+if(NOT "${_lmp_defs}" MATCHES "LAMMPS_SMALLBIG")
+  message(FATAL_ERROR "lammps-mca expects a LAMMPS library built with -DLAMMPS_SMALLBIG "
+    "(found definitions: ${_lmp_defs})")
+endif()
+message(STATUS "LAMMPS ${LAMMPS_VERSION}: library ${LAMMPS_DIR}, headers ${LAMMPS_SOURCE_DIR}")
+
+# usage requirements shared by everything that includes LAMMPS headers (ABI: DESIGN.md sec. 3)
+add_library(mca_lammps_headers INTERFACE)
+target_include_directories(mca_lammps_headers SYSTEM INTERFACE "${LAMMPS_SOURCE_DIR}"
+                           ${MPI_CXX_INCLUDE_DIRS})
+target_compile_definitions(mca_lammps_headers INTERFACE LAMMPS_SMALLBIG OMPI_SKIP_MPICXX=1
+                           MPICH_SKIP_MPICXX=1 MCA_LAMMPS_VERSION=${MCA_LAMMPS_VERSION})
+target_link_libraries(mca_lammps_headers INTERFACE Eigen3::Eigen)
+
+add_library(mca_warnings INTERFACE)
+target_compile_options(mca_warnings INTERFACE -Wall -Wextra -Wnon-virtual-dtor
+                       $<$<BOOL:${MCA_WERROR}>:-Werror>)
+if(MCA_SANITIZE)
+  target_compile_options(mca_warnings INTERFACE -fsanitize=address,undefined
+                         -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  target_link_options(mca_warnings INTERFACE -fsanitize=address,undefined)
+endif()
+
+# ---------------------------------------------------------------- our styles
+set(MCA_STYLE_SOURCES
+  src-mca/atom_vec_mca.cpp
+  src-mca/fix_mca_bonds.cpp
+  src-mca/mca_styles.cpp)
+
+# compiled once, linked into the shared library and into the plugin
+add_library(mca_objects OBJECT ${MCA_STYLE_SOURCES})
+target_include_directories(mca_objects PUBLIC src-mca src-lbe-fix)
+target_link_libraries(mca_objects PUBLIC mca_lammps_headers PRIVATE mca_warnings)
+
+add_library(lammps_mca SHARED $<TARGET_OBJECTS:mca_objects>)
+target_include_directories(lammps_mca PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/src-mca>
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/src-lbe-fix>)
+target_link_libraries(lammps_mca PUBLIC mca_lammps_headers LAMMPS::lammps MPI::MPI_CXX
+                      PRIVATE mca_warnings)
+set_target_properties(lammps_mca PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0)
+
+# executables that keep our styles across `clear` (lmp_mca, tests): they define and export
+# LAMMPS::post_create (see mca_clear_hook.cpp)
+add_library(mca_clear_hook OBJECT src-mca/mca_clear_hook.cpp)
+target_link_libraries(mca_clear_hook PUBLIC mca_lammps_headers PRIVATE mca_warnings)
+target_include_directories(mca_clear_hook PRIVATE src-mca)
+target_link_libraries(mca_clear_hook INTERFACE ${CMAKE_DL_LIBS})
+target_link_options(mca_clear_hook INTERFACE
+  "LINKER:--dynamic-list=${CMAKE_CURRENT_SOURCE_DIR}/cmake/lmp_mca.dynlist")
+
+# the launcher: lmp with our styles
+add_executable(lmp_mca src-mca/lmp_mca.cpp $<TARGET_OBJECTS:mca_clear_hook>)
+target_link_libraries(lmp_mca PRIVATE lammps_mca mca_clear_hook mca_warnings)
+
+# the plugin for LAMMPS builds with PKG_PLUGIN; resolves LAMMPS and MPI from its host
+add_library(mca_plugin MODULE src-mca/mca_plugin.cpp $<TARGET_OBJECTS:mca_objects>)
+target_link_libraries(mca_plugin PRIVATE mca_lammps_headers mca_warnings)
+target_include_directories(mca_plugin PRIVATE src-mca src-lbe-fix)
+target_link_options(mca_plugin PRIVATE "LINKER:-z,nodelete")
+set_target_properties(mca_plugin PROPERTIES PREFIX "" OUTPUT_NAME mcaplugin)
+
+set_target_properties(lmp_mca lammps_mca PROPERTIES
+  INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+install(TARGETS lmp_mca RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS lammps_mca LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS mca_plugin LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/lammps-mca)
+install(DIRECTORY potentials/ DESTINATION ${CMAKE_INSTALL_DATADIR}/lammps-mca/potentials)
+install(DIRECTORY examples/ DESTINATION ${CMAKE_INSTALL_DATADIR}/lammps-mca/examples)
+install(DIRECTORY doc/ DESTINATION ${CMAKE_INSTALL_DOCDIR})
+
+if(MCA_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

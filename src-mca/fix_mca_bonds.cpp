@@ -1,0 +1,236 @@
+/* ----------------------------------------------------------------------
+   lammps-mca: Movable Cellular Automata for LAMMPS
+
+   fix mca/bonds: data-file I/O of the atom_style mca bond lists.
+   One line per bond entry (each bond i-j appears twice, once per atom):
+     atom-ID partner-ID state r0 gamma_x gamma_y gamma_z
+   Doubles are written with 17 significant digits, so a write_data/read_data
+   round trip restores them bit for bit.
+------------------------------------------------------------------------- */
+
+#include "fix_mca_bonds.h"
+
+#include "atom.h"
+#include "atom_vec_mca.h"
+#include "comm.h"
+#include "error.h"
+#include "modify.h"
+#include "tokenizer.h"
+#include "utils.h"
+
+#include <cstring>
+#include <string>
+
+using namespace LAMMPS_NS;
+using namespace FixConst;
+
+namespace {
+constexpr int NCOLUMNS = 7;    // atom-ID partner-ID state r0 gamma_x gamma_y gamma_z
+}
+
+/* ---------------------------------------------------------------------- */
+
+FixMCABonds::FixMCABonds(LAMMPS *lmp, int narg, char **arg) :
+    Fix(lmp, narg, arg), nentries_header(0), nentries_written(-1), avec_mca(nullptr)
+{
+  if (narg != 3) error->all(FLERR, "fix mca/bonds: expected no arguments after the style name");
+  avec_mca = dynamic_cast<AtomVecMCA *>(atom->avec);
+  if (!avec_mca) error->all(FLERR, "fix mca/bonds requires atom_style mca");
+  if (igroup != 0) error->all(FLERR, "fix mca/bonds must be defined for group all");
+  for (int i = 0; i < modify->nfix; i++)
+    if (strcmp(modify->fix[i]->style, style) == 0 && strcmp(modify->fix[i]->id, id) != 0)
+      error->all(FLERR, "fix mca/bonds: only one instance allowed, fix {} already exists",
+                 modify->fix[i]->id);
+
+  wd_header = 1;
+  wd_section = 1;
+}
+
+/* ---------------------------------------------------------------------- */
+
+int FixMCABonds::setmask()
+{
+  return 0;
+}
+
+/* ----------------------------------------------------------------------
+   write_data calls init() on all ranks before proc 0 writes the header
+------------------------------------------------------------------------- */
+
+void FixMCABonds::init()
+{
+  avec_mca = dynamic_cast<AtomVecMCA *>(atom->avec);
+  if (!avec_mca) error->all(FLERR, "fix mca/bonds requires atom_style mca");
+  nentries_written = count_entries();
+}
+
+/* ---------------------------------------------------------------------- */
+
+bigint FixMCABonds::count_entries()
+{
+  bigint local = 0, total = 0;
+  for (int i = 0; i < atom->nlocal; i++) local += avec_mca->nbond[i];
+  MPI_Allreduce(&local, &total, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  return total;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixMCABonds::write_data_header(FILE *fp, int /*mth*/)
+{
+  fprintf(fp, BIGINT_FORMAT " %s\n", nentries_written, HEADER_KEYWORD);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixMCABonds::write_data_section_size(int /*mth*/, int &nx, int &ny)
+{
+  // the header was written from the count at init(); refuse to write a file that lies
+  if (count_entries() != nentries_written)
+    error->all(FLERR, "write_data: MCA bond entries changed since init (header says {}); "
+                      "do not use write_data noinit with atom_style mca", nentries_written);
+  nx = 0;
+  for (int i = 0; i < atom->nlocal; i++) nx += avec_mca->nbond[i];
+  ny = NCOLUMNS;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixMCABonds::write_data_section_pack(int /*mth*/, double **buf)
+{
+  const AtomVecMCA &av = *avec_mca;
+  int n = 0;
+  for (int i = 0; i < atom->nlocal; i++)
+    for (int m = 0; m < av.nbond[i]; m++, n++) {
+      buf[n][0] = ubuf(atom->tag[i]).d;
+      buf[n][1] = ubuf(av.partner[i][m]).d;
+      buf[n][2] = ubuf(av.state[i][m]).d;
+      buf[n][3] = av.r0[i][m];
+      buf[n][4] = av.gamma_x[i][m];
+      buf[n][5] = av.gamma_y[i][m];
+      buf[n][6] = av.gamma_z[i][m];
+    }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixMCABonds::write_data_section_keyword(int /*mth*/, FILE *fp)
+{
+  fprintf(fp, "\n%s # atom-ID partner-ID state r0 gamma_x gamma_y gamma_z\n\n", SECTION_KEYWORD);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixMCABonds::write_data_section(int /*mth*/, FILE *fp, int n, double **buf, int /*index*/)
+{
+  for (int k = 0; k < n; k++)
+    fprintf(fp, TAGINT_FORMAT " " TAGINT_FORMAT " %d %.17g %.17g %.17g %.17g\n",
+            (tagint) ubuf(buf[k][0]).i, (tagint) ubuf(buf[k][1]).i, (int) ubuf(buf[k][2]).i,
+            buf[k][3], buf[k][4], buf[k][5], buf[k][6]);
+}
+
+/* ----------------------------------------------------------------------
+   header line "N mca bonds"
+------------------------------------------------------------------------- */
+
+void FixMCABonds::read_data_header(char *line)
+{
+  ValueTokenizer words(utils::trim_comment(line));
+  try {
+    nentries_header = words.next_bigint();
+  } catch (TokenizerException &e) {
+    error->all(FLERR, "read_data: invalid '{}' header line '{}': {}", HEADER_KEYWORD,
+               utils::trim(line), e.what());
+  }
+  if (nentries_header < 0)
+    error->all(FLERR, "read_data: '{}' count must be >= 0, got {}", HEADER_KEYWORD,
+               nentries_header);
+}
+
+/* ---------------------------------------------------------------------- */
+
+bigint FixMCABonds::read_data_skip_lines(char * /*keyword*/)
+{
+  return nentries_header;
+}
+
+/* ----------------------------------------------------------------------
+   n lines of the MCA Bonds section; every rank sees all lines and keeps the
+   entries of its own atoms
+------------------------------------------------------------------------- */
+
+void FixMCABonds::read_data_section(char * /*keyword*/, int n, char *buf, tagint id_offset)
+{
+  avec_mca = dynamic_cast<AtomVecMCA *>(atom->avec);
+  if (!avec_mca) error->all(FLERR, "read_data: MCA Bonds section requires atom_style mca");
+  if (atom->map_style == Atom::MAP_NONE)
+    error->all(FLERR, "read_data: MCA Bonds section requires an atom map");
+
+  int nmatched = 0;
+  tagint bad_tag[2] = {0, 0};    // first atom with a full list / with a repeated partner
+  char *next = buf;
+  for (int k = 0; k < n; k++) {
+    char *eol = strchr(next, '\n');
+    if (!eol) error->all(FLERR, "read_data: MCA Bonds section ended after {} of {} lines", k, n);
+    *eol = '\0';
+    read_entry(next, id_offset, nmatched, bad_tag);
+    next = eol + 1;
+  }
+
+  int nmatched_all = 0;
+  tagint bad_any[2] = {0, 0};
+  MPI_Allreduce(&nmatched, &nmatched_all, 1, MPI_INT, MPI_SUM, world);
+  MPI_Allreduce(bad_tag, bad_any, 2, MPI_LMP_TAGINT, MPI_MAX, world);
+  if (bad_any[0])
+    error->all(FLERR,
+               "read_data: atom {} has more MCA Bonds entries than atom_style mca maxbond = {}; "
+               "use a larger maxbond (at most {})",
+               bad_any[0], avec_mca->maxbond(), AtomVecMCA::MAX_MAXBOND);
+  if (bad_any[1])
+    error->all(FLERR, "read_data: atom {} lists the same MCA bond partner twice", bad_any[1]);
+  if (nmatched_all != n)
+    error->all(FLERR, "read_data: {} of {} MCA Bonds lines name an atom ID not in the system "
+                      "(the MCA Bonds section must follow the Atoms section)",
+               n - nmatched_all, n);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixMCABonds::read_entry(const char *line, tagint id_offset, int &nmatched,
+                             tagint *bad_tag)
+{
+  const std::string text = utils::trim(utils::trim_comment(line));
+  ValueTokenizer words(text);
+  tagint itag = 0, jtag = 0;
+  int bond_state = 0;
+  double bond_r0 = 0.0, gamma[3] = {0.0, 0.0, 0.0};
+  try {
+    if (words.count() != NCOLUMNS) throw TokenizerException("wrong number of values", "");
+    itag = words.next_tagint() + id_offset;
+    jtag = words.next_tagint() + id_offset;
+    bond_state = words.next_int();
+    bond_r0 = words.next_double();
+    for (double &g : gamma) g = words.next_double();
+  } catch (TokenizerException &) {
+    error->all(FLERR,
+               "read_data: invalid MCA Bonds line '{}': expected {} values "
+               "'atom-ID partner-ID state r0 gamma_x gamma_y gamma_z'",
+               text, NCOLUMNS);
+  }
+  if (itag <= 0 || jtag <= 0 || itag == jtag)
+    error->all(FLERR, "read_data: MCA Bonds line '{}': atom IDs must be > 0 and distinct", text);
+  if (bond_state != AtomVecMCA::BROKEN && bond_state != AtomVecMCA::BONDED)
+    error->all(FLERR, "read_data: MCA Bonds line '{}': state must be 0 (broken) or 1 (bonded)",
+               text);
+  if (!(bond_r0 > 0.0))
+    error->all(FLERR, "read_data: MCA Bonds line '{}': r0 must be > 0", text);
+
+  const int i = atom->map(itag);
+  if (i < 0 || i >= atom->nlocal) return;
+  nmatched++;
+  if (avec_mca->find_bond(i, jtag) >= 0) {
+    if (!bad_tag[1]) bad_tag[1] = itag;
+  } else if (avec_mca->add_bond(i, jtag, bond_state, bond_r0, gamma) < 0) {
+    if (!bad_tag[0]) bad_tag[0] = itag;
+  }
+}

@@ -1,0 +1,54 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   lammps-mca: Movable Cellular Automata for LAMMPS
+------------------------------------------------------------------------- */
+
+#ifdef FIX_CLASS
+// clang-format off
+FixStyle(mca/bonds,FixMCABonds);
+// clang-format on
+#else
+
+#ifndef LMP_FIX_MCA_BONDS_H
+#define LMP_FIX_MCA_BONDS_H
+
+#include "fix.h"
+
+namespace LAMMPS_NS {
+
+// Portable text form of the atom_style mca bond lists in data files:
+// write_data writes an "N mca bonds" header line and an "MCA Bonds" section,
+// read_data reads them with:  read_data FILE fix MCA_BONDS "mca bonds" "MCA Bonds"
+// atom_style mca creates this fix with ID MCA_BONDS; the bond lists themselves live in the
+// atom style, so the fix holds no per-atom state of its own.
+class FixMCABonds : public Fix {
+ public:
+  static constexpr const char *DEFAULT_ID = "MCA_BONDS";
+  static constexpr const char *HEADER_KEYWORD = "mca bonds";
+  static constexpr const char *SECTION_KEYWORD = "MCA Bonds";
+
+  FixMCABonds(class LAMMPS *, int, char **);
+  int setmask() override;
+  void init() override;
+
+  void read_data_header(char *) override;
+  void read_data_section(char *, int, char *, tagint) override;
+  bigint read_data_skip_lines(char *) override;
+  void write_data_header(FILE *, int) override;
+  void write_data_section_size(int, int &, int &) override;
+  void write_data_section_pack(int, double **) override;
+  void write_data_section_keyword(int, FILE *) override;
+  void write_data_section(int, FILE *, int, double **, int) override;
+
+ private:
+  bigint nentries_header;     // entry count announced by the data file header
+  bigint nentries_written;    // entry count this fix wrote into a data file header
+  class AtomVecMCA *avec_mca;
+
+  bigint count_entries();
+  void read_entry(const char *line, tagint id_offset, int &nmatched, tagint *bad_tag);
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif

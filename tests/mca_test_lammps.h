@@ -1,0 +1,60 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   Helpers for tests that drive a real LAMMPS instance in-process.
+------------------------------------------------------------------------- */
+
+#ifndef MCA_TEST_LAMMPS_H
+#define MCA_TEST_LAMMPS_H
+
+#include "input.h"
+#include "lammps.h"
+#include "mca_styles.h"
+
+#include <gtest/gtest.h>
+#include <mpi.h>
+#include <string>
+#include <vector>
+
+namespace MCATest {
+
+// a LAMMPS instance on MPI_COMM_WORLD with the lammps-mca styles registered
+class LammpsTest : public ::testing::Test {
+ protected:
+  LAMMPS_NS::LAMMPS *lmp = nullptr;
+  int me = 0, nprocs = 1;
+
+  void SetUp() override
+  {
+    MPI_Comm_rank(MPI_COMM_WORLD, &me);
+    MPI_Comm_size(MPI_COMM_WORLD, &nprocs);
+    const char *args[] = {"mca_test", "-log", "none", "-screen", "none", "-nocite"};
+    lmp = new LAMMPS_NS::LAMMPS(6, const_cast<char **>(args), MPI_COMM_WORLD);
+    ASSERT_TRUE(LAMMPS_NS::MCAStyles::registered(lmp));
+  }
+  void TearDown() override { delete lmp; }
+
+  void command(const std::string &line) { lmp->input->one(line); }
+  void commands(const std::vector<std::string> &lines)
+  {
+    for (const auto &line : lines) command(line);
+  }
+
+  // a file name unique to this test (same on all ranks)
+  std::string scratch(const std::string &suffix) const
+  {
+    const auto *info = ::testing::UnitTest::GetInstance()->current_test_info();
+    return std::string("tmp.") + info->test_suite_name() + "." + info->name() + ".np" +
+        std::to_string(nprocs) + "." + suffix;
+  }
+};
+
+// sum of an int over all ranks
+inline long long sum_all(long long local)
+{
+  long long total = 0;
+  MPI_Allreduce(&local, &total, 1, MPI_LONG_LONG, MPI_SUM, MPI_COMM_WORLD);
+  return total;
+}
+
+}    // namespace MCATest
+
+#endif
