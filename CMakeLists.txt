@@ -103,7 +103,8 @@ endif()
 set(MCA_STYLE_SOURCES
   src-mca/atom_vec_mca.cpp
   src-mca/fix_mca_bonds.cpp
-  src-mca/mca_styles.cpp)
+  src-mca/mca_styles.cpp
+  src-mca/read_data_mca.cpp)
 
 # compiled once, linked into the shared library and into the plugin
 add_library(mca_objects OBJECT ${MCA_STYLE_SOURCES})

@@ -25,13 +25,13 @@ using namespace LAMMPS_NS;
 using namespace FixConst;
 
 namespace {
-constexpr int NCOLUMNS = 7;    // atom-ID partner-ID state r0 gamma_x gamma_y gamma_z
+constexpr int NCOLUMNS = 7; // atom-ID partner-ID state r0 gamma_x gamma_y gamma_z
 }
 
 /* ---------------------------------------------------------------------- */
 
-FixMCABonds::FixMCABonds(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), nentries_header(0), nentries_written(-1), avec_mca(nullptr)
+FixMCABonds::FixMCABonds(LAMMPS *lmp, int narg, char **arg)
+    : Fix(lmp, narg, arg), nentries_header(0), nentries_written(-1), avec_mca(nullptr)
 {
   if (narg != 3) error->all(FLERR, "fix mca/bonds: expected no arguments after the style name");
   avec_mca = dynamic_cast<AtomVecMCA *>(atom->avec);
@@ -87,8 +87,10 @@ void FixMCABonds::write_data_section_size(int /*mth*/, int &nx, int &ny)
 {
   // the header was written from the count at init(); refuse to write a file that lies
   if (count_entries() != nentries_written)
-    error->all(FLERR, "write_data: MCA bond entries changed since init (header says {}); "
-                      "do not use write_data noinit with atom_style mca", nentries_written);
+    error->all(FLERR,
+               "write_data: MCA bond entries changed since init (header says {}); "
+               "do not use write_data noinit with atom_style mca",
+               nentries_written);
   nx = 0;
   for (int i = 0; i < atom->nlocal; i++) nx += avec_mca->nbond[i];
   ny = NCOLUMNS;
@@ -125,8 +127,8 @@ void FixMCABonds::write_data_section(int /*mth*/, FILE *fp, int n, double **buf,
 {
   for (int k = 0; k < n; k++)
     fprintf(fp, TAGINT_FORMAT " " TAGINT_FORMAT " %d %.17g %.17g %.17g %.17g\n",
-            (tagint) ubuf(buf[k][0]).i, (tagint) ubuf(buf[k][1]).i, (int) ubuf(buf[k][2]).i,
-            buf[k][3], buf[k][4], buf[k][5], buf[k][6]);
+            (tagint)ubuf(buf[k][0]).i, (tagint)ubuf(buf[k][1]).i, (int)ubuf(buf[k][2]).i, buf[k][3],
+            buf[k][4], buf[k][5], buf[k][6]);
 }
 
 /* ----------------------------------------------------------------------
@@ -167,7 +169,7 @@ void FixMCABonds::read_data_section(char * /*keyword*/, int n, char *buf, tagint
     error->all(FLERR, "read_data: MCA Bonds section requires an atom map");
 
   int nmatched = 0;
-  tagint bad_tag[2] = {0, 0};    // first atom with a full list / with a repeated partner
+  tagint bad_tag[2] = {0, 0}; // first atom with a full list / with a repeated partner
   char *next = buf;
   for (int k = 0; k < n; k++) {
     char *eol = strchr(next, '\n');
@@ -189,15 +191,15 @@ void FixMCABonds::read_data_section(char * /*keyword*/, int n, char *buf, tagint
   if (bad_any[1])
     error->all(FLERR, "read_data: atom {} lists the same MCA bond partner twice", bad_any[1]);
   if (nmatched_all != n)
-    error->all(FLERR, "read_data: {} of {} MCA Bonds lines name an atom ID not in the system "
-                      "(the MCA Bonds section must follow the Atoms section)",
+    error->all(FLERR,
+               "read_data: {} of {} MCA Bonds lines name an atom ID not in the system "
+               "(the MCA Bonds section must follow the Atoms section)",
                n - nmatched_all, n);
 }
 
 /* ---------------------------------------------------------------------- */
 
-void FixMCABonds::read_entry(const char *line, tagint id_offset, int &nmatched,
-                             tagint *bad_tag)
+void FixMCABonds::read_entry(const char *line, tagint id_offset, int &nmatched, tagint *bad_tag)
 {
   const std::string text = utils::trim(utils::trim_comment(line));
   ValueTokenizer words(text);
@@ -222,9 +224,9 @@ void FixMCABonds::read_entry(const char *line, tagint id_offset, int &nmatched,
   if (bond_state != AtomVecMCA::BROKEN && bond_state != AtomVecMCA::BONDED)
     error->all(FLERR, "read_data: MCA Bonds line '{}': state must be 0 (broken) or 1 (bonded)",
                text);
-  if (!(bond_r0 > 0.0))
-    error->all(FLERR, "read_data: MCA Bonds line '{}': r0 must be > 0", text);
+  if (!(bond_r0 > 0.0)) error->all(FLERR, "read_data: MCA Bonds line '{}': r0 must be > 0", text);
 
+  if (itag > atom->map_tag_max) return; // no such atom (Atom::map() does not check)
   const int i = atom->map(itag);
   if (i < 0 || i >= atom->nlocal) return;
   nmatched++;

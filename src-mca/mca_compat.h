@@ -22,13 +22,16 @@
 namespace LAMMPS_NS {
 namespace MCACompat {
 
-  // Atom::peratom datatype code of a tagint (INT with -DLAMMPS_SMALLBIG, BIGINT with BIGBIG)
-  constexpr int tagint_datatype = std::is_same<tagint, int>::value ? Atom::INT : Atom::BIGINT;
+// Atom::peratom datatype code of a tagint (INT with -DLAMMPS_SMALLBIG, BIGINT with BIGBIG)
+constexpr int tagint_datatype = std::is_same<tagint, int>::value ? Atom::INT : Atom::BIGINT;
 
-  // AtomVec field lists: "char *" in LAMMPS 2021
-  inline char *field_list(const char *names) { return const_cast<char *>(names); }
+// AtomVec field lists: "char *" in LAMMPS 2021
+inline char *field_list(const char *names)
+{
+  return const_cast<char *>(names);
+}
 
-}    // namespace MCACompat
-}    // namespace LAMMPS_NS
+} // namespace MCACompat
+} // namespace LAMMPS_NS
 
 #endif

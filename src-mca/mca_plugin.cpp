@@ -36,7 +36,10 @@ extern "C" void lammpsplugin_init(void *lmp_ptr, void *handle, void *regfunc_ptr
     plugin.author = "lammps-mca developers";
     plugin.handle = handle;
     plugin.creator.v1 = nullptr;
-    if (e->fix_creator) plugin.creator.v2 = reinterpret_cast<lammpsplugin_factory2 *>(e->fix_creator);
+    if (e->fix_creator)
+      plugin.creator.v2 = reinterpret_cast<lammpsplugin_factory2 *>(e->fix_creator);
+    if (e->command_creator)
+      plugin.creator.v1 = reinterpret_cast<lammpsplugin_factory1 *>(e->command_creator);
     (*regfunc)(&plugin, lmp);
   }
 }

@@ -9,29 +9,31 @@
 namespace LAMMPS_NS {
 class LAMMPS;
 class AtomVec;
+class Command;
 class Fix;
 
 namespace MCAStyles {
 
-  // one style of this package, as the plugin loader and the launcher see it
-  struct Entry {
-    const char *kind;    // "atom", "fix", "pair", "command"
-    const char *name;    // style name used in input scripts
-    const char *info;    // one-line description
-    AtomVec *(*avec_creator)(LAMMPS *);
-    Fix *(*fix_creator)(LAMMPS *, int, char **);
-  };
+// one style of this package, as the plugin loader and the launcher see it
+struct Entry {
+  const char *kind; // "atom", "fix", "pair", "command"
+  const char *name; // style name used in input scripts
+  const char *info; // one-line description
+  AtomVec *(*avec_creator)(LAMMPS *);
+  Fix *(*fix_creator)(LAMMPS *, int, char **);
+  Command *(*command_creator)(LAMMPS *);
+};
 
-  // all styles of the package, terminated by an entry with name == nullptr
-  const Entry *entries();
+// all styles of the package, terminated by an entry with name == nullptr
+const Entry *entries();
 
-  // insert every style into the instance's style maps (idempotent); call again after `clear`
-  void register_all(LAMMPS *lmp);
+// insert every style into the instance's style maps (idempotent); call again after `clear`
+void register_all(LAMMPS *lmp);
 
-  // true if register_all() has been applied to the instance's current Atom/Modify/Force
-  bool registered(LAMMPS *lmp);
+// true if register_all() has been applied to the instance's current Atom/Modify/Force
+bool registered(LAMMPS *lmp);
 
-}    // namespace MCAStyles
-}    // namespace LAMMPS_NS
+} // namespace MCAStyles
+} // namespace LAMMPS_NS
 
 #endif

@@ -43,7 +43,7 @@ class LammpsTest : public ::testing::Test {
   {
     const auto *info = ::testing::UnitTest::GetInstance()->current_test_info();
     return std::string("tmp.") + info->test_suite_name() + "." + info->name() + ".np" +
-        std::to_string(nprocs) + "." + suffix;
+           std::to_string(nprocs) + "." + suffix;
   }
 };
 
@@ -55,6 +55,6 @@ inline long long sum_all(long long local)
   return total;
 }
 
-}    // namespace MCATest
+} // namespace MCATest
 
 #endif

@@ -27,7 +27,7 @@ using MCATest::sum_all;
 
 namespace {
 
-constexpr int LATTICE_N = 8;    // atoms per box edge; box is periodic, 8 x 8 x 8
+constexpr int LATTICE_N = 8; // atoms per box edge; box is periodic, 8 x 8 x 8
 constexpr int NATOMS = LATTICE_N * LATTICE_N * LATTICE_N;
 
 struct Entry {
@@ -56,12 +56,12 @@ std::vector<Entry> rule_entries(tagint t, tagint natoms)
 
 // per-atom state that a round trip must preserve, indexed by tag, identical on all ranks
 struct Snapshot {
-  static constexpr int NV = 12;    // x(3) v(3) omega(3) radius rmass image
+  static constexpr int NV = 12; // x(3) v(3) omega(3) radius rmass image
   std::vector<double> values;
   bool operator==(const Snapshot &o) const { return values == o.values; }
 };
 
-}    // namespace
+} // namespace
 
 class AtomStyleMCA : public MCATest::LammpsTest {
  protected:
@@ -70,11 +70,10 @@ class AtomStyleMCA : public MCATest::LammpsTest {
   // 512 automata on a periodic simple-cubic lattice, random velocities and spins
   void make_lattice(const std::string &style_args = "")
   {
-    commands({"atom_style mca " + style_args, "lattice sc 1.0",
-              "region box block 0 8 0 8 0 8", "create_box 1 box", "create_atoms 1 box",
-              "set type 1 diameter 0.8 density 1.5", "velocity all create 2.0 4928459 dist gaussian",
-              "set atom * omega 0.5 -0.25 1.0", "neighbor 0.3 bin",
-              "neigh_modify every 1 delay 0 check yes", "timestep 0.005",
+    commands({"atom_style mca " + style_args, "lattice sc 1.0", "region box block 0 8 0 8 0 8",
+              "create_box 1 box", "create_atoms 1 box", "set type 1 diameter 0.8 density 1.5",
+              "velocity all create 2.0 4928459 dist gaussian", "set atom * omega 0.5 -0.25 1.0",
+              "neighbor 0.3 bin", "neigh_modify every 1 delay 0 check yes", "timestep 0.005",
               "fix move all nve/sphere"});
   }
 
@@ -101,8 +100,8 @@ class AtomStyleMCA : public MCATest::LammpsTest {
       for (int m = 0; m < av->nbond[i]; m++) {
         const Entry &e = expected[m];
         bad += (av->partner[i][m] != e.partner) || (av->state[i][m] != e.state) ||
-            (av->r0[i][m] != e.r0) || (av->gamma_x[i][m] != e.gamma[0]) ||
-            (av->gamma_y[i][m] != e.gamma[1]) || (av->gamma_z[i][m] != e.gamma[2]);
+               (av->r0[i][m] != e.r0) || (av->gamma_x[i][m] != e.gamma[0]) ||
+               (av->gamma_y[i][m] != e.gamma[1]) || (av->gamma_z[i][m] != e.gamma[2]);
       }
     }
     return sum_all(bad);
@@ -230,8 +229,8 @@ TEST_F(AtomStyleMCA, BondListsSurviveRestartBitForBit)
   EXPECT_EQ(avec()->maxbond(), 12);
   EXPECT_EQ(mismatches_with_rule(), 0);
   EXPECT_TRUE(snapshot() == before);
-  commands({"neighbor 0.3 bin", "neigh_modify every 1 delay 0 check yes",
-            "fix move all nve/sphere", "run 300 post no"});
+  commands({"neighbor 0.3 bin", "neigh_modify every 1 delay 0 check yes", "fix move all nve/sphere",
+            "run 300 post no"});
   EXPECT_EQ(mismatches_with_rule(), 0);
   EXPECT_TRUE(snapshot() == continuous);
   MPI_Barrier(MPI_COMM_WORLD);
@@ -264,8 +263,8 @@ TEST_F(AtomStyleMCA, BondListsSurviveDataFileBitForBit)
     EXPECT_TRUE(found);
   }
 
-  commands({"clear", "atom_style mca",
-            "read_data " + data + " fix MCA_BONDS \"mca bonds\" \"MCA Bonds\""});
+  // plain read_data: lammps-mca's read_data adds the fix MCA_BONDS keywords itself
+  commands({"clear", "atom_style mca", "read_data " + data});
   EXPECT_EQ(lmp->atom->natoms, NATOMS);
   EXPECT_EQ(mismatches_with_rule(), 0);
 
@@ -300,7 +299,7 @@ TEST_F(AtomStyleMCA, FullBondListRefusesEntries)
     EXPECT_EQ(av->find_bond(i, 1003), 3);
     EXPECT_EQ(av->find_bond(i, 2000), -1);
   }
-  command("run 100 post no");    // migrations with full lists
+  command("run 100 post no"); // migrations with full lists
   long long bad = 0;
   for (int i = 0; i < lmp->atom->nlocal; i++) {
     bad += av->nbond[i] != 4;

@@ -1,0 +1,17 @@
+#!/usr/bin/env bash
+# Configure and build lammps-mca against the installed LAMMPS (after scripts/setup.sh).
+#   scripts/build.sh              -> build/        (launcher: build/lmp_mca)
+#   scripts/build.sh --sanitize   -> build-asan/   (AddressSanitizer + UBSan)
+# Extra arguments are passed to cmake's configure step (e.g. -D LAMMPS_SOURCE_DIR=...).
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+dir="$root/build"; opts=(-D CMAKE_BUILD_TYPE=RelWithDebInfo)
+if [ "${1:-}" = "--sanitize" ]; then
+  shift; dir="$root/build-asan"; opts=(-D CMAKE_BUILD_TYPE=Debug -D MCA_SANITIZE=ON)
+fi
+cache="${LAMMPS_MCA_CACHE:-$HOME/.cache/lammps-mca}"
+host=$(ls "$cache"/build-plugin-host-*/lmp 2>/dev/null | head -n 1 || true)
+[ -n "$host" ] && opts+=(-D "MCA_PLUGIN_HOST_LMP=$host")
+cmake -S "$root" -B "$dir" -D MCA_WERROR=ON "${opts[@]}" "$@" >/dev/null
+cmake --build "$dir" -j "$(nproc)"
+echo "build: launcher at $dir/lmp_mca, plugin at $dir/mcaplugin.so"
