@@ -102,7 +102,10 @@ endif()
 # ---------------------------------------------------------------- our styles
 set(MCA_STYLE_SOURCES
   src-mca/atom_vec_mca.cpp
+  src-mca/compute_mca_atom.cpp
   src-mca/fix_mca_bonds.cpp
+  src-mca/mca_bonds.cpp
+  src-mca/pair_mca.cpp
   src-mca/mca_styles.cpp
   src-mca/read_data_mca.cpp)
 

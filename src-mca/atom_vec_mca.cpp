@@ -175,3 +175,23 @@ int AtomVecMCA::find_bond(int i, tagint partner_tag) const
     if (partner[i][m] == partner_tag) return m;
   return -1;
 }
+
+/* ---------------------------------------------------------------------- */
+
+void AtomVecMCA::compact(int i)
+{
+  int kept = 0;
+  for (int m = 0; m < nbond[i]; m++) {
+    if ((state[i][m] & STATE_BITS) == 0) continue;
+    if (kept != m) {
+      partner[i][kept] = partner[i][m];
+      state[i][kept] = state[i][m];
+      r0[i][kept] = r0[i][m];
+      gamma_x[i][kept] = gamma_x[i][m];
+      gamma_y[i][kept] = gamma_y[i][m];
+      gamma_z[i][kept] = gamma_z[i][m];
+    }
+    kept++;
+  }
+  nbond[i] = kept;
+}

@@ -14,8 +14,14 @@ namespace LAMMPS_NS {
 // Per entry: partner tag, state flag, undeformed distance r0, shear-angle history gamma (3).
 class AtomVecMCA : public AtomVecSphere {
  public:
-  // bit values of mca_state
-  enum BondState { BROKEN = 0, BONDED = 1 };
+  // bits of an entry's state; an entry with none of them set is free
+  enum EntryState {
+    BONDED = 1,        // the pair is bonded (continuous medium)
+    CONTACT = 2,       // unbonded pair in contact; gamma holds its tangential history
+    WAS_BONDED = 4,    // the pair was bonded once (kept after a break: damage counts it)
+    STATE_BITS = 7,    // all persistent bits
+    SEEN = 8           // scratch bit of pair_style mca within one force evaluation
+  };
   static constexpr int DEFAULT_MAXBOND = 32;
   static constexpr int MAX_MAXBOND = 512;
 
@@ -31,6 +37,8 @@ class AtomVecMCA : public AtomVecSphere {
   int add_bond(int i, tagint partner, int state, double r0, const double *gamma);
   // index of the entry of local atom i for partner, or -1
   int find_bond(int i, tagint partner) const;
+  // drop the free entries (state 0) of local atom i, keeping the order of the others
+  void compact(int i);
   int maxbond() const { return bond_capacity; }
 
   // per-atom: number of entries; per-entry arrays, row = local atom, column = entry

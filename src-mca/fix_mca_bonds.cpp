@@ -221,8 +221,10 @@ void FixMCABonds::read_entry(const char *line, tagint id_offset, int &nmatched, 
   }
   if (itag <= 0 || jtag <= 0 || itag == jtag)
     error->all(FLERR, "read_data: MCA Bonds line '{}': atom IDs must be > 0 and distinct", text);
-  if (bond_state != AtomVecMCA::BROKEN && bond_state != AtomVecMCA::BONDED)
-    error->all(FLERR, "read_data: MCA Bonds line '{}': state must be 0 (broken) or 1 (bonded)",
+  if (bond_state < 0 || bond_state > AtomVecMCA::STATE_BITS)
+    error->all(FLERR,
+               "read_data: MCA Bonds line '{}': state must be 0..7 (bits: 1 bonded, 2 contact, "
+               "4 was bonded)",
                text);
   if (!(bond_r0 > 0.0)) error->all(FLERR, "read_data: MCA Bonds line '{}': r0 must be > 0", text);
 

@@ -6,10 +6,14 @@
 
 #include "atom.h"
 #include "atom_vec_mca.h"
+#include "compute_mca_atom.h"
+#include "force.h"
 #include "fix_mca_bonds.h"
 #include "input.h"
 #include "lammps.h"
+#include "mca_bonds.h"
 #include "modify.h"
+#include "pair_mca.h"
 #include "read_data_mca.h"
 
 using namespace LAMMPS_NS;
@@ -27,15 +31,32 @@ template <typename T> Command *make_command(LAMMPS *lmp)
 {
   return new T(lmp);
 }
+template <typename T> Pair *make_pair(LAMMPS *lmp)
+{
+  return new T(lmp);
+}
+template <typename T> Compute *make_compute(LAMMPS *lmp, int narg, char **arg)
+{
+  return new T(lmp, narg, arg);
+}
 
-const MCAStyles::Entry style_table[] = {{"atom", "mca", "MCA automata: sphere fields + bond lists",
-                                         &make_avec<AtomVecMCA>, nullptr, nullptr},
-                                        {"fix", "mca/bonds", "data-file I/O of the MCA bond lists",
-                                         nullptr, &make_fix<FixMCABonds>, nullptr},
-                                        {"command", "read_data",
-                                         "read_data checked for atom_style mca", nullptr, nullptr,
-                                         &make_command<ReadDataMCA>},
-                                        {nullptr, nullptr, nullptr, nullptr, nullptr, nullptr}};
+// kind, name, info, then exactly one creator per entry
+// clang-format off
+const MCAStyles::Entry style_table[] = {
+    {"atom", "mca", "MCA automata: sphere fields + bond lists",
+     &make_avec<AtomVecMCA>, nullptr, nullptr, nullptr, nullptr},
+    {"pair", "mca", "Movable Cellular Automata interaction",
+     nullptr, nullptr, nullptr, &make_pair<PairMCA>, nullptr},
+    {"fix", "mca/bonds", "data-file I/O of the MCA bond lists",
+     nullptr, &make_fix<FixMCABonds>, nullptr, nullptr, nullptr},
+    {"compute", "mca/atom", "bonds, damage, volume strain per automaton",
+     nullptr, nullptr, nullptr, nullptr, &make_compute<ComputeMCAAtom>},
+    {"command", "mca_bonds", "create or break MCA bonds",
+     nullptr, nullptr, &make_command<MCABonds>, nullptr, nullptr},
+    {"command", "read_data", "read_data checked for atom_style mca",
+     nullptr, nullptr, &make_command<ReadDataMCA>, nullptr, nullptr},
+    {nullptr, nullptr, nullptr, nullptr, nullptr, nullptr, nullptr, nullptr}};
+// clang-format on
 } // namespace
 
 const MCAStyles::Entry *MCAStyles::entries()
@@ -50,6 +71,9 @@ void MCAStyles::register_all(LAMMPS *lmp)
   for (const Entry *e = style_table; e->name; e++) {
     if (e->avec_creator && lmp->atom) (*lmp->atom->avec_map)[e->name] = e->avec_creator;
     if (e->fix_creator && lmp->modify) (*lmp->modify->fix_map)[e->name] = e->fix_creator;
+    if (e->pair_creator && lmp->force) (*lmp->force->pair_map)[e->name] = e->pair_creator;
+    if (e->compute_creator && lmp->modify)
+      (*lmp->modify->compute_map)[e->name] = e->compute_creator;
     if (e->command_creator && lmp->input) (*lmp->input->command_map)[e->name] = e->command_creator;
   }
 }

@@ -10,7 +10,9 @@ namespace LAMMPS_NS {
 class LAMMPS;
 class AtomVec;
 class Command;
+class Compute;
 class Fix;
+class Pair;
 
 namespace MCAStyles {
 
@@ -22,6 +24,8 @@ struct Entry {
   AtomVec *(*avec_creator)(LAMMPS *);
   Fix *(*fix_creator)(LAMMPS *, int, char **);
   Command *(*command_creator)(LAMMPS *);
+  Pair *(*pair_creator)(LAMMPS *);
+  Compute *(*compute_creator)(LAMMPS *, int, char **);
 };
 
 // all styles of the package, terminated by an entry with name == nullptr

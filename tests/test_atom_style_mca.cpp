@@ -44,7 +44,7 @@ std::vector<Entry> rule_entries(tagint t, tagint natoms)
     const tagint p = (t - 1 + d) % natoms + 1;
     Entry e;
     e.partner = p;
-    e.state = int((t * p) % 2);
+    e.state = int((t * p) % 8);
     e.r0 = 0.9 + 0.001 * p + 1.0 / (3.0 * t);
     e.gamma[0] = std::sin(double(t)) * p;
     e.gamma[1] = t / 7.0 - p;

@@ -1,0 +1,80 @@
+/* ----------------------------------------------------------------------
+   lammps-mca: Movable Cellular Automata for LAMMPS
+   compute mca/atom: bond counts, damage and volume state per automaton
+------------------------------------------------------------------------- */
+
+#include "compute_mca_atom.h"
+
+#include "atom.h"
+#include "atom_vec_mca.h"
+#include "error.h"
+#include "force.h"
+#include "memory.h"
+#include "pair_mca.h"
+#include "update.h"
+
+using namespace LAMMPS_NS;
+
+/* ---------------------------------------------------------------------- */
+
+ComputeMCAAtom::ComputeMCAAtom(LAMMPS *lmp, int narg, char **arg) :
+    Compute(lmp, narg, arg), nmax(0), values(nullptr)
+{
+  if (narg != 3) error->all(FLERR, "compute mca/atom: expected no arguments after the style");
+  if (!dynamic_cast<AtomVecMCA *>(atom->avec))
+    error->all(FLERR, "compute mca/atom requires atom_style mca");
+  peratom_flag = 1;
+  size_peratom_cols = 5;
+}
+
+ComputeMCAAtom::~ComputeMCAAtom()
+{
+  memory->destroy(values);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void ComputeMCAAtom::init()
+{
+  if (!dynamic_cast<PairMCA *>(force->pair))
+    error->all(FLERR, "compute mca/atom requires pair_style mca");
+}
+
+/* ---------------------------------------------------------------------- */
+
+void ComputeMCAAtom::compute_peratom()
+{
+  invoked_peratom = update->ntimestep;
+  if (atom->nmax > nmax) {
+    memory->destroy(values);
+    nmax = atom->nmax;
+    memory->create(values, nmax, size_peratom_cols, "mca/atom:values");
+    array_atom = values;
+  }
+  auto *av = static_cast<AtomVecMCA *>(atom->avec);
+  auto *pair = static_cast<PairMCA *>(force->pair);
+  for (int i = 0; i < atom->nlocal; i++) {
+    double *row = values[i];
+    for (int c = 0; c < size_peratom_cols; c++) row[c] = 0.0;
+    if (!(atom->mask[i] & groupbit)) continue;
+    int now = 0, created = 0;
+    for (int m = 0; m < av->nbond[i]; m++) {
+      now += (av->state[i][m] & AtomVecMCA::BONDED) ? 1 : 0;
+      created += (av->state[i][m] & AtomVecMCA::WAS_BONDED) ? 1 : 0;
+    }
+    row[0] = now;
+    row[1] = created;
+    row[2] = created > 0 ? 1.0 - double(now) / created : 0.0;
+    if (pair->nbonded && i < atom->nmax) {
+      row[3] = pair->nbonded[i] > 0 ? pair->strain_sum[i] / (3.0 * pair->nbonded[i]) : 0.0;
+      row[4] = pair->pressure[i];
+    }
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+double ComputeMCAAtom::memory_usage()
+{
+  return double(nmax) * size_peratom_cols * sizeof(double);
+}

@@ -1,0 +1,169 @@
+/* ----------------------------------------------------------------------
+   lammps-mca: Movable Cellular Automata for LAMMPS
+
+   mca_bonds: create MCA bonds between automata that touch (within a tolerance), or cut
+   the bonds between two groups.  Works on an occasional full neighbor list, so every
+   owned automaton sees all its partners (owned or ghost) and edits its own entries only:
+   both entries of a bond are written by the owners of the two automata.
+------------------------------------------------------------------------- */
+
+#include "mca_bonds.h"
+
+#include "atom.h"
+#include "atom_vec_mca.h"
+#include "comm.h"
+#include "domain.h"
+#include "error.h"
+#include "force.h"
+#include "group.h"
+#include "neigh_list.h"
+#include "neigh_request.h"
+#include "neighbor.h"
+#include "pair.h"
+#include "pair_mca.h"
+#include "utils.h"
+
+#include <cmath>
+#include <cstring>
+
+using namespace LAMMPS_NS;
+
+/* ---------------------------------------------------------------------- */
+
+void MCABonds::command(int narg, char **arg)
+{
+  if (narg < 3)
+    error->all(FLERR, "mca_bonds: expected 'create GROUP1 GROUP2 tol T [r0 current|contact]' or "
+                      "'break GROUP1 GROUP2'");
+  if (!domain->box_exist) error->all(FLERR, "mca_bonds: simulation box must be defined first");
+  auto *av = dynamic_cast<AtomVecMCA *>(atom->avec);
+  if (!av) error->all(FLERR, "mca_bonds requires atom_style mca");
+  auto *pair = dynamic_cast<PairMCA *>(force->pair);
+  if (!pair) error->all(FLERR, "mca_bonds requires pair_style mca (it sets eps_max and cutoffs)");
+
+  const std::string mode = arg[0];
+  const int g1 = group->find(arg[1]), g2 = group->find(arg[2]);
+  if (g1 < 0) error->all(FLERR, "mca_bonds: group {} does not exist", arg[1]);
+  if (g2 < 0) error->all(FLERR, "mca_bonds: group {} does not exist", arg[2]);
+  const int bit1 = group->bitmask[g1], bit2 = group->bitmask[g2];
+
+  double tol = -1.0;
+  bool r0_current = true;
+  if (mode == "create") {
+    int iarg = 3;
+    while (iarg < narg) {
+      if (iarg + 2 > narg) error->all(FLERR, "mca_bonds create: keyword {} needs a value", arg[iarg]);
+      if (strcmp(arg[iarg], "tol") == 0) {
+        tol = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+        if (tol < 0.0) error->all(FLERR, "mca_bonds create: tol must be >= 0, got {}", arg[iarg + 1]);
+      } else if (strcmp(arg[iarg], "r0") == 0) {
+        if (strcmp(arg[iarg + 1], "current") == 0)
+          r0_current = true;
+        else if (strcmp(arg[iarg + 1], "contact") == 0)
+          r0_current = false;
+        else
+          error->all(FLERR, "mca_bonds create: r0 must be current or contact, got {}",
+                     arg[iarg + 1]);
+      } else {
+        error->all(FLERR, "mca_bonds create: unknown keyword '{}' (allowed: tol r0)", arg[iarg]);
+      }
+      iarg += 2;
+    }
+    if (tol < 0.0) error->all(FLERR, "mca_bonds create: missing required keyword tol");
+  } else if (mode == "break") {
+    if (narg != 3) error->all(FLERR, "mca_bonds break: expected 'break GROUP1 GROUP2'");
+  } else {
+    error->all(FLERR, "mca_bonds: unknown mode '{}' (allowed: create break)", mode);
+  }
+
+  NeighList *list = build_full_list();
+  if (mode == "create") {
+    double maxrad = 0.0, maxrad_all = 0.0;
+    for (int i = 0; i < atom->nlocal; i++) maxrad = MAX(maxrad, atom->radius[i]);
+    MPI_Allreduce(&maxrad, &maxrad_all, 1, MPI_DOUBLE, MPI_MAX, world);
+    const double reach = 2.0 * maxrad_all * (1.0 + tol);
+    if (reach > neighbor->cutneighmin)
+      error->all(FLERR, "mca_bonds create: tol {} reaches {:.6g}, beyond the neighbor cutoff "
+                        "{:.6g}; increase the neighbor skin to at least {:.6g}",
+                 tol, reach, neighbor->cutneighmin, reach - neighbor->cutneighmin + neighbor->skin);
+  }
+  const double *radius = atom->radius;
+  double **x = atom->x;
+  const int *mask = atom->mask, *type = atom->type;
+  const tagint *tag = atom->tag;
+
+  bigint nchanged = 0;
+  for (int ii = 0; ii < list->inum; ii++) {
+    const int i = list->ilist[ii];
+    const int *jlist = list->firstneigh[i];
+    for (int jj = 0; jj < list->numneigh[i]; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      const bool between = ((mask[i] & bit1) && (mask[j] & bit2)) ||
+          ((mask[i] & bit2) && (mask[j] & bit1));
+      if (!between) continue;
+      const int m = av->find_bond(i, tag[j]);
+      if (mode == "break") {
+        if (m >= 0 && (av->state[i][m] & AtomVecMCA::BONDED)) {
+          av->state[i][m] &= ~AtomVecMCA::BONDED;
+          nchanged++;
+        }
+        continue;
+      }
+      if (m >= 0 && (av->state[i][m] & AtomVecMCA::BONDED)) continue;
+      const double dx = x[j][0] - x[i][0], dy = x[j][1] - x[i][1], dz = x[j][2] - x[i][2];
+      const double r = sqrt(dx * dx + dy * dy + dz * dz), radsum = radius[i] + radius[j];
+      if (r > radsum * (1.0 + tol)) continue;
+      const double eps_max = pair->coeffs(type[i], type[j]).eps_max;
+      if (tol >= eps_max)
+        error->one(FLERR, "mca_bonds create: tol {} must be < eps_max {} of types {} {}", tol,
+                   eps_max, type[i], type[j]);
+      const double r0 = r0_current ? r : radsum;
+      const int state = AtomVecMCA::BONDED | AtomVecMCA::WAS_BONDED;
+      if (m >= 0) {
+        av->state[i][m] = state;
+        av->r0[i][m] = r0;
+        av->gamma_x[i][m] = av->gamma_y[i][m] = av->gamma_z[i][m] = 0.0;
+      } else if (av->add_bond(i, tag[j], state, r0, nullptr) < 0) {
+        error->one(FLERR, "mca_bonds create: atom {} would have more than atom_style mca maxbond "
+                          "= {} entries; use a larger maxbond",
+                   tag[i], av->maxbond());
+      }
+      nchanged++;
+    }
+  }
+
+  bigint total = 0;
+  MPI_Allreduce(&nchanged, &total, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  if (comm->me == 0)
+    utils::logmesg(lmp, "mca_bonds {}: {} bonds {}\n", mode, total / 2,
+                   mode == "create" ? "created" : "broken");
+}
+
+/* ----------------------------------------------------------------------
+   occasional full neighbor list over the pair cutoff (as create_bonds many does)
+------------------------------------------------------------------------- */
+
+NeighList *MCABonds::build_full_list()
+{
+  int irequest = neighbor->request(this);
+  neighbor->requests[irequest]->pair = 0;
+  neighbor->requests[irequest]->command = 1;
+  neighbor->requests[irequest]->half = 0;
+  neighbor->requests[irequest]->full = 1;
+  neighbor->requests[irequest]->occasional = 1;
+  neighbor->requests[irequest]->command_style = "mca_bonds";
+  lmp->init();
+
+  if (domain->triclinic) domain->x2lamda(atom->nlocal);
+  domain->pbc();
+  domain->reset_box();
+  comm->setup();
+  if (neighbor->style) neighbor->setup_bins();
+  comm->exchange();
+  comm->borders();
+  if (domain->triclinic) domain->lamda2x(atom->nlocal + atom->nghost);
+  neighbor->build(1);
+  NeighList *list = neighbor->lists[irequest];
+  neighbor->build_one(list, 1);
+  return list;
+}
