@@ -103,3 +103,5 @@ if(MCA_PLUGIN_HOST_LMP AND NOT MCA_SANITIZE)
 elseif(NOT MCA_SANITIZE)
   message(STATUS "MCA_PLUGIN_HOST_LMP not set: plugin-load tests skipped")
 endif()
+
+mca_add_gtest(test_pair_mca test_pair_mca.cpp)
