@@ -113,7 +113,7 @@ void AtomVecMCA::process_args(int narg, char **arg)
   // (length + x,v,tag,type,mask,image + radius,rmass,omega + nbond + 6 per entry)
   maxexchange = 1 + 10 + 5 + 1 + 6 * bond_capacity;
 
-  AtomVecSphere::process_args(0, nullptr); // static radii; calls setup_fields()
+  AtomVecSphere::process_args(0, nullptr);    // static radii; calls setup_fields()
 
   // write_data/read_data of the bond lists go through fix mca/bonds: make sure one exists,
   // so that write_data never silently drops the bonds.  read_data can only hand sections to
@@ -131,7 +131,7 @@ void AtomVecMCA::process_args(int narg, char **arg)
 
 void AtomVecMCA::grow_pointers()
 {
-  AtomVecSphere::grow_pointers(); // our arrays are registered by address: nothing to copy
+  AtomVecSphere::grow_pointers();    // our arrays are registered by address: nothing to copy
 }
 
 /* ---------------------------------------------------------------------- */

@@ -49,11 +49,11 @@ class AtomVecMCA : public AtomVecSphere {
   double **gamma_x, **gamma_y, **gamma_z;
 
  private:
-  int bond_capacity; // columns of the per-entry arrays (atom_style mca maxbond N)
+  int bond_capacity;    // columns of the per-entry arrays (atom_style mca maxbond N)
   void register_peratom();
   void unregister_peratom();
 };
 
-} // namespace LAMMPS_NS
+}    // namespace LAMMPS_NS
 
 #endif

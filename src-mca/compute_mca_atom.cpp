@@ -17,8 +17,8 @@ using namespace LAMMPS_NS;
 
 /* ---------------------------------------------------------------------- */
 
-ComputeMCAAtom::ComputeMCAAtom(LAMMPS *lmp, int narg, char **arg) :
-    Compute(lmp, narg, arg), nmax(0), values(nullptr)
+ComputeMCAAtom::ComputeMCAAtom(LAMMPS *lmp, int narg, char **arg)
+    : Compute(lmp, narg, arg), nmax(0), values(nullptr)
 {
   if (narg != 3) error->all(FLERR, "compute mca/atom: expected no arguments after the style");
   if (!dynamic_cast<AtomVecMCA *>(atom->avec))

@@ -25,7 +25,7 @@ using namespace LAMMPS_NS;
 using namespace FixConst;
 
 namespace {
-constexpr int NCOLUMNS = 7; // atom-ID partner-ID state r0 gamma_x gamma_y gamma_z
+constexpr int NCOLUMNS = 7;    // atom-ID partner-ID state r0 gamma_x gamma_y gamma_z
 }
 
 /* ---------------------------------------------------------------------- */
@@ -169,7 +169,7 @@ void FixMCABonds::read_data_section(char * /*keyword*/, int n, char *buf, tagint
     error->all(FLERR, "read_data: MCA Bonds section requires an atom map");
 
   int nmatched = 0;
-  tagint bad_tag[2] = {0, 0}; // first atom with a full list / with a repeated partner
+  tagint bad_tag[2] = {0, 0};    // first atom with a full list / with a repeated partner
   char *next = buf;
   for (int k = 0; k < n; k++) {
     char *eol = strchr(next, '\n');
@@ -228,7 +228,7 @@ void FixMCABonds::read_entry(const char *line, tagint id_offset, int &nmatched, 
                text);
   if (!(bond_r0 > 0.0)) error->all(FLERR, "read_data: MCA Bonds line '{}': r0 must be > 0", text);
 
-  if (itag > atom->map_tag_max) return; // no such atom (Atom::map() does not check)
+  if (itag > atom->map_tag_max) return;    // no such atom (Atom::map() does not check)
   const int i = atom->map(itag);
   if (i < 0 || i >= atom->nlocal) return;
   nmatched++;

@@ -40,15 +40,15 @@ class FixMCABonds : public Fix {
   void write_data_section(int, FILE *, int, double **, int) override;
 
  private:
-  bigint nentries_header;  // entry count announced by the data file header
-  bigint nentries_written; // entry count this fix wrote into a data file header
+  bigint nentries_header;     // entry count announced by the data file header
+  bigint nentries_written;    // entry count this fix wrote into a data file header
   class AtomVecMCA *avec_mca;
 
   bigint count_entries();
   void read_entry(const char *line, tagint id_offset, int &nmatched, tagint *bad_tag);
 };
 
-} // namespace LAMMPS_NS
+}    // namespace LAMMPS_NS
 
 #endif
 #endif

@@ -52,10 +52,12 @@ void MCABonds::command(int narg, char **arg)
   if (mode == "create") {
     int iarg = 3;
     while (iarg < narg) {
-      if (iarg + 2 > narg) error->all(FLERR, "mca_bonds create: keyword {} needs a value", arg[iarg]);
+      if (iarg + 2 > narg)
+        error->all(FLERR, "mca_bonds create: keyword {} needs a value", arg[iarg]);
       if (strcmp(arg[iarg], "tol") == 0) {
         tol = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
-        if (tol < 0.0) error->all(FLERR, "mca_bonds create: tol must be >= 0, got {}", arg[iarg + 1]);
+        if (tol < 0.0)
+          error->all(FLERR, "mca_bonds create: tol must be >= 0, got {}", arg[iarg + 1]);
       } else if (strcmp(arg[iarg], "r0") == 0) {
         if (strcmp(arg[iarg + 1], "current") == 0)
           r0_current = true;
@@ -83,8 +85,9 @@ void MCABonds::command(int narg, char **arg)
     MPI_Allreduce(&maxrad, &maxrad_all, 1, MPI_DOUBLE, MPI_MAX, world);
     const double reach = 2.0 * maxrad_all * (1.0 + tol);
     if (reach > neighbor->cutneighmin)
-      error->all(FLERR, "mca_bonds create: tol {} reaches {:.6g}, beyond the neighbor cutoff "
-                        "{:.6g}; increase the neighbor skin to at least {:.6g}",
+      error->all(FLERR,
+                 "mca_bonds create: tol {} reaches {:.6g}, beyond the neighbor cutoff "
+                 "{:.6g}; increase the neighbor skin to at least {:.6g}",
                  tol, reach, neighbor->cutneighmin, reach - neighbor->cutneighmin + neighbor->skin);
   }
   const double *radius = atom->radius;
@@ -98,8 +101,8 @@ void MCABonds::command(int narg, char **arg)
     const int *jlist = list->firstneigh[i];
     for (int jj = 0; jj < list->numneigh[i]; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
-      const bool between = ((mask[i] & bit1) && (mask[j] & bit2)) ||
-          ((mask[i] & bit2) && (mask[j] & bit1));
+      const bool between =
+          ((mask[i] & bit1) && (mask[j] & bit2)) || ((mask[i] & bit2) && (mask[j] & bit1));
       if (!between) continue;
       const int m = av->find_bond(i, tag[j]);
       if (mode == "break") {
@@ -124,8 +127,9 @@ void MCABonds::command(int narg, char **arg)
         av->r0[i][m] = r0;
         av->gamma_x[i][m] = av->gamma_y[i][m] = av->gamma_z[i][m] = 0.0;
       } else if (av->add_bond(i, tag[j], state, r0, nullptr) < 0) {
-        error->one(FLERR, "mca_bonds create: atom {} would have more than atom_style mca maxbond "
-                          "= {} entries; use a larger maxbond",
+        error->one(FLERR,
+                   "mca_bonds create: atom {} would have more than atom_style mca maxbond "
+                   "= {} entries; use a larger maxbond",
                    tag[i], av->maxbond());
       }
       nchanged++;

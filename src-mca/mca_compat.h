@@ -31,7 +31,7 @@ inline char *field_list(const char *names)
   return const_cast<char *>(names);
 }
 
-} // namespace MCACompat
-} // namespace LAMMPS_NS
+}    // namespace MCACompat
+}    // namespace LAMMPS_NS
 
 #endif

@@ -18,123 +18,125 @@
 namespace LAMMPS_NS {
 namespace MCA {
 
-  using Vec3 = Eigen::Vector3d;
+using Vec3 = Eigen::Vector3d;
 
-  // Hooke central force of a bond: k (r - r0) n, attractive in tension
-  inline Vec3 hooke_force(double k, double r, double r0, const Vec3 &n)
-  {
-    return k * (r - r0) * n;
-  }
-  inline double hooke_energy(double k, double r, double r0)
-  {
-    return 0.5 * k * (r - r0) * (r - r0);
-  }
+// Hooke central force of a bond: k (r - r0) n, attractive in tension
+inline Vec3 hooke_force(double k, double r, double r0, const Vec3 &n)
+{
+  return k * (r - r0) * n;
+}
+inline double hooke_energy(double k, double r, double r0)
+{
+  return 0.5 * k * (r - r0) * (r - r0);
+}
 
-  // unbonded contact: repulsive only, defined by the radius sum: min(0, k (r - Ri - Rj)) n
-  inline Vec3 contact_force(double k, double r, double radsum, const Vec3 &n)
-  {
-    return std::min(0.0, k * (r - radsum)) * n;
-  }
+// unbonded contact: repulsive only, defined by the radius sum: min(0, k (r - Ri - Rj)) n
+inline Vec3 contact_force(double k, double r, double radsum, const Vec3 &n)
+{
+  return std::min(0.0, k * (r - radsum)) * n;
+}
 
-  // linear normal dashpot: eta_n ((v_j - v_i).n) n
-  inline Vec3 normal_damping(double eta_n, const Vec3 &dv, const Vec3 &n)
-  {
-    return eta_n * dv.dot(n) * n;
-  }
+// linear normal dashpot: eta_n ((v_j - v_i).n) n
+inline Vec3 normal_damping(double eta_n, const Vec3 &dv, const Vec3 &n)
+{
+  return eta_n * dv.dot(n) * n;
+}
 
-  // tangential velocity of j's surface relative to i's at the contact point:
-  // dv - (q_i w_i + q_j w_j) x n, projected on the tangent plane (q_i, q_j: lever arms)
-  inline Vec3 tangential_slip_velocity(const Vec3 &dv, const Vec3 &w_i, const Vec3 &w_j,
-                                       double q_i, double q_j, const Vec3 &n)
-  {
-    const Vec3 slip = dv - (q_i * w_i + q_j * w_j).cross(n);
-    return slip - slip.dot(n) * n;
-  }
+// tangential velocity of j's surface relative to i's at the contact point:
+// dv - (q_i w_i + q_j w_j) x n, projected on the tangent plane (q_i, q_j: lever arms)
+inline Vec3 tangential_slip_velocity(const Vec3 &dv, const Vec3 &w_i, const Vec3 &w_j, double q_i,
+                                     double q_j, const Vec3 &n)
+{
+  const Vec3 slip = dv - (q_i * w_i + q_j * w_j).cross(n);
+  return slip - slip.dot(n) * n;
+}
 
-  // tangential viscous force (eta / r) dv_t; sign fixed so that its power is <= 0
-  inline Vec3 viscous_force(double eta, double r, const Vec3 &dv_t)
-  {
-    return (eta / r) * dv_t;
-  }
+// tangential viscous force (eta / r) dv_t; sign fixed so that its power is <= 0
+inline Vec3 viscous_force(double eta, double r, const Vec3 &dv_t)
+{
+  return (eta / r) * dv_t;
+}
 
-  // keep the shear-angle history in the current tangent plane with unchanged magnitude
-  inline void rotate_history(Vec3 &gamma, const Vec3 &n)
-  {
-    const double before = gamma.norm();
-    if (before == 0.0) return;
-    gamma -= gamma.dot(n) * n;
-    const double after = gamma.norm();
-    gamma = (after > 0.0) ? Vec3(gamma * (before / after)) : Vec3::Zero();
-  }
+// keep the shear-angle history in the current tangent plane with unchanged magnitude
+inline void rotate_history(Vec3 &gamma, const Vec3 &n)
+{
+  const double before = gamma.norm();
+  if (before == 0.0) return;
+  gamma -= gamma.dot(n) * n;
+  const double after = gamma.norm();
+  gamma = (after > 0.0) ? Vec3(gamma * (before / after)) : Vec3::Zero();
+}
 
-  // shear-angle rate dGamma/dt = (2/r) dv_t (equal radii: the article's w_i + w_j - 2 w_ij)
-  inline Vec3 shear_angle_rate(double r, const Vec3 &dv_t)
-  {
-    return (2.0 / r) * dv_t;
-  }
+// shear-angle rate dGamma/dt = (2/r_ref) dv_t: the article's w_i + w_j - 2 w_ij for equal
+// radii, with the pair's reference length r_ref (bond: r0, contact: R_i + R_j) in place of
+// the current r, so that the shear spring below is exactly conservative
+inline Vec3 shear_angle_rate(double r_ref, const Vec3 &dv_t)
+{
+  return (2.0 / r_ref) * dv_t;
+}
 
-  // shear force g Gamma: a tangential spring of stiffness 2g/r on the slip s = Gamma r / 2
-  inline Vec3 shear_force(double g, const Vec3 &gamma)
-  {
-    return g * gamma;
-  }
-  inline double shear_energy(double g, double r, const Vec3 &gamma)
-  {
-    return 0.25 * g * r * gamma.squaredNorm();
-  }
+// shear force g Gamma: a tangential spring of stiffness 2g/r_ref on the slip s = Gamma r_ref/2
+inline Vec3 shear_force(double g, const Vec3 &gamma)
+{
+  return g * gamma;
+}
+inline double shear_energy(double g, double r_ref, const Vec3 &gamma)
+{
+  return 0.25 * g * r_ref * gamma.squaredNorm();
+}
 
-  // volume strain of one bond: (r - r0) / r0; xi_i = sum / (D M_i), D = 3
-  inline double bond_strain(double r, double r0)
-  {
-    return (r - r0) / r0;
-  }
-  constexpr double DIMENSION = 3.0;
-  constexpr double PI = 3.14159265358979323846;
+// volume strain of one bond: (r - r0) / r0; xi_i = sum / (D M_i), D = 3
+inline double bond_strain(double r, double r0)
+{
+  return (r - r0) / r0;
+}
+constexpr double DIMENSION = 3.0;
+constexpr double PI = 3.14159265358979323846;
 
-  // per-atom volume scale A_i = 2 pi R_i^3 (= S r0 for equal spheres, S = pi R^2, r0 = 2R)
-  inline double volume_scale(double radius)
-  {
-    return 2.0 * PI * radius * radius * radius;
-  }
+// per-atom volume scale A_i = 2 pi R_i^3 (= S r0 for equal spheres, S = pi R^2, r0 = 2R)
+inline double volume_scale(double radius)
+{
+  return 2.0 * PI * radius * radius * radius;
+}
 
-  // pressure of automaton i: P_i = -chi xi_i, xi_i = strain_sum / (D M_i); 0 without bonds
-  inline double automaton_pressure(double chi, double strain_sum, int nbonded)
-  {
-    return nbonded > 0 ? -chi * strain_sum / (DIMENSION * nbonded) : 0.0;
-  }
+// pressure of automaton i: P_i = -chi xi_i, xi_i = strain_sum / (D M_i); 0 without bonds
+inline double automaton_pressure(double chi, double strain_sum, int nbonded)
+{
+  return nbonded > 0 ? -chi * strain_sum / (DIMENSION * nbonded) : 0.0;
+}
 
-  // energy-consistent volume force of a bonded pair: -(P_i A_i + P_j A_j) / r0 n
-  inline Vec3 volume_force(double PA_i, double PA_j, double r0, const Vec3 &n)
-  {
-    return -(PA_i + PA_j) / r0 * n;
-  }
-  // E_vol,i = 1/2 chi D M_i A_i xi_i^2
-  inline double volume_energy(double chi, double area_i, double strain_sum, int nbonded)
-  {
-    if (nbonded == 0 || chi == 0.0) return 0.0;
-    const double xi = strain_sum / (DIMENSION * nbonded);
-    return 0.5 * chi * DIMENSION * nbonded * area_i * xi * xi;
-  }
+// energy-consistent volume force of a bonded pair: -(P_i A_i + P_j A_j) / r0 n
+inline Vec3 volume_force(double PA_i, double PA_j, double r0, const Vec3 &n)
+{
+  return -(PA_i + PA_j) / r0 * n;
+}
+// E_vol,i = 1/2 chi D M_i A_i xi_i^2
+inline double volume_energy(double chi, double area_i, double strain_sum, int nbonded)
+{
+  if (nbonded == 0 || chi == 0.0) return 0.0;
+  const double xi = strain_sum / (DIMENSION * nbonded);
+  return 0.5 * chi * DIMENSION * nbonded * area_i * xi * xi;
+}
 
-  // torque on the automaton with lever arm q from tangential force f_t on i: q n x f_t
-  inline Vec3 contact_torque(double q, const Vec3 &n, const Vec3 &f_t)
-  {
-    return q * n.cross(f_t);
-  }
+// torque on the automaton with lever arm q from tangential force f_t on i: q n x f_t
+inline Vec3 contact_torque(double q, const Vec3 &n, const Vec3 &f_t)
+{
+  return q * n.cross(f_t);
+}
 
-  // Coulomb cap |F_t| <= mu |F_n| on the total tangential force (elastic + viscous), as
-  // LAMMPS gran/hooke/history; when sliding, the history is reset to the elastic part of
-  // the capped force.  Returns true if the contact slides.
-  inline bool coulomb_cap(double mu, double fn_magnitude, double g, const Vec3 &f_viscous,
-                          Vec3 &gamma, Vec3 &f_tangential)
-  {
-    const double cap = mu * fn_magnitude;
-    const double ft = f_tangential.norm();
-    if (ft <= cap || ft == 0.0) return false;
-    f_tangential *= cap / ft;
-    if (g > 0.0) gamma = (f_tangential - f_viscous) / g;
-    return true;
-  }
+// Coulomb cap |F_t| <= mu |F_n| on the total tangential force (elastic + viscous), as
+// LAMMPS gran/hooke/history; when sliding, the history is reset to the elastic part of
+// the capped force.  Returns true if the contact slides.
+inline bool coulomb_cap(double mu, double fn_magnitude, double g, const Vec3 &f_viscous,
+                        Vec3 &gamma, Vec3 &f_tangential)
+{
+  const double cap = mu * fn_magnitude;
+  const double ft = f_tangential.norm();
+  if (ft <= cap || ft == 0.0) return false;
+  f_tangential *= cap / ft;
+  if (g > 0.0) gamma = (f_tangential - f_viscous) / g;
+  return true;
+}
 
 }    // namespace MCA
 }    // namespace LAMMPS_NS

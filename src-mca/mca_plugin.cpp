@@ -38,7 +38,8 @@ extern "C" void lammpsplugin_init(void *lmp_ptr, void *handle, void *regfunc_ptr
     plugin.creator.v1 = nullptr;
     if (e->fix_creator)
       plugin.creator.v2 = reinterpret_cast<lammpsplugin_factory2 *>(e->fix_creator);
-    if (e->pair_creator) plugin.creator.v1 = reinterpret_cast<lammpsplugin_factory1 *>(e->pair_creator);
+    if (e->pair_creator)
+      plugin.creator.v1 = reinterpret_cast<lammpsplugin_factory1 *>(e->pair_creator);
     if (e->compute_creator)
       plugin.creator.v2 = reinterpret_cast<lammpsplugin_factory2 *>(e->compute_creator);
     if (e->command_creator)

@@ -57,7 +57,7 @@ const MCAStyles::Entry style_table[] = {
      nullptr, nullptr, &make_command<ReadDataMCA>, nullptr, nullptr},
     {nullptr, nullptr, nullptr, nullptr, nullptr, nullptr, nullptr, nullptr}};
 // clang-format on
-} // namespace
+}    // namespace
 
 const MCAStyles::Entry *MCAStyles::entries()
 {

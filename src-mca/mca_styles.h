@@ -18,9 +18,9 @@ namespace MCAStyles {
 
 // one style of this package, as the plugin loader and the launcher see it
 struct Entry {
-  const char *kind; // "atom", "fix", "pair", "command"
-  const char *name; // style name used in input scripts
-  const char *info; // one-line description
+  const char *kind;    // "atom", "fix", "pair", "command"
+  const char *name;    // style name used in input scripts
+  const char *info;    // one-line description
   AtomVec *(*avec_creator)(LAMMPS *);
   Fix *(*fix_creator)(LAMMPS *, int, char **);
   Command *(*command_creator)(LAMMPS *);
@@ -37,7 +37,7 @@ void register_all(LAMMPS *lmp);
 // true if register_all() has been applied to the instance's current Atom/Modify/Force
 bool registered(LAMMPS *lmp);
 
-} // namespace MCAStyles
-} // namespace LAMMPS_NS
+}    // namespace MCAStyles
+}    // namespace LAMMPS_NS
 
 #endif

@@ -16,6 +16,7 @@
 #include "atom.h"
 #include "atom_vec_mca.h"
 #include "comm.h"
+#include "domain.h"
 #include "error.h"
 #include "force.h"
 #include "mca_force_terms.h"
@@ -47,9 +48,9 @@ struct Keyword {
   bool strictly_positive;
 };
 const Keyword keywords[] = {
-    {"k", &PairMCA::Coeffs::k, true},     {"eps_max", &PairMCA::Coeffs::eps_max, true},
-    {"chi", &PairMCA::Coeffs::chi, false}, {"eta", &PairMCA::Coeffs::eta, false},
-    {"g", &PairMCA::Coeffs::g, false},     {"mu", &PairMCA::Coeffs::mu, false},
+    {"k", &PairMCA::Coeffs::k, true},         {"eps_max", &PairMCA::Coeffs::eps_max, true},
+    {"chi", &PairMCA::Coeffs::chi, false},    {"eta", &PairMCA::Coeffs::eta, false},
+    {"g", &PairMCA::Coeffs::g, false},        {"mu", &PairMCA::Coeffs::mu, false},
     {"eta_n", &PairMCA::Coeffs::eta_n, false}};
 
 const Keyword *find_keyword(const std::string &word)
@@ -98,15 +99,18 @@ inline void add_to(double *a, const Vec3 &b)
 
 /* ---------------------------------------------------------------------- */
 
-PairMCA::PairMCA(LAMMPS *lmp) :
-    Pair(lmp), strain_sum(nullptr), nbonded(nullptr), pressure(nullptr), nbreaks(0), rebond(0),
-    param(nullptr), given(nullptr), cut(nullptr), type_maxrad(nullptr), type_maxr0(nullptr),
-    max_bond_cut(0.0), nmax(0), maxpairs(0), pair_entry(nullptr)
+PairMCA::PairMCA(LAMMPS *lmp)
+    : Pair(lmp), strain_sum(nullptr), nbonded(nullptr), pressure(nullptr), nbreaks(0), rebond(0),
+      param(nullptr), given(nullptr), cut(nullptr), type_maxrad(nullptr), type_maxr0(nullptr),
+      max_bond_cut(0.0), nmax(0), maxpairs(0), pair_entry(nullptr)
 {
   single_enable = 1;
   restartinfo = 1;
+  writedata = 1;
   comm_forward = 1;
   finitecutflag = 1;
+  // forces go to owned automata only (newton-off pairing): f.r over ghosts would miss them
+  no_virial_fdotr_compute = 1;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -139,8 +143,8 @@ void PairMCA::allocate()
   memory->create(cutsq, n, n, "pair:cutsq");
   memory->create(given, n, n, "pair:mca_given");
   memory->create(cut, n, n, "pair:mca_cut");
-  param = (Coeffs **) memory->smalloc(n * sizeof(Coeffs *), "pair:mca_param");
-  param[0] = (Coeffs *) memory->smalloc(n * n * sizeof(Coeffs), "pair:mca_param_data");
+  param = (Coeffs **)memory->smalloc(n * sizeof(Coeffs *), "pair:mca_param");
+  param[0] = (Coeffs *)memory->smalloc(n * n * sizeof(Coeffs), "pair:mca_param_data");
   for (int i = 1; i < n; i++) param[i] = param[0] + i * n;
   for (int i = 0; i < n; i++)
     for (int j = 0; j < n; j++) {
@@ -189,8 +193,9 @@ void PairMCA::coeff(int narg, char **arg)
     return;
   }
   if (narg < 6)
-    error->all(FLERR, "pair_coeff mca: expected 'I J k K eps_max E [keyword value ...]', "
-                      "got {} arguments",
+    error->all(FLERR,
+               "pair_coeff mca: expected 'I J k K eps_max E [keyword value ...]', "
+               "got {} arguments",
                narg);
   int ilo, ihi, jlo, jhi;
   utils::bounds(FLERR, arg[0], 1, atom->ntypes, ilo, ihi, error);
@@ -225,8 +230,9 @@ void PairMCA::read_material_file(int narg, char **arg)
   if (strcmp(arg[0], "*") != 0 || strcmp(arg[1], "*") != 0)
     error->all(FLERR, "pair_coeff mca file: type arguments must be '* *'");
   if (narg != 4 + atom->ntypes)
-    error->all(FLERR, "pair_coeff mca file: expected one material name (or NULL) per atom type "
-                      "({} types), got {}",
+    error->all(FLERR,
+               "pair_coeff mca file: expected one material name (or NULL) per atom type "
+               "({} types), got {}",
                atom->ntypes, narg - 4);
   const std::string file = utils::get_potential_file_path(arg[3]);
   if (file.empty()) error->all(FLERR, "pair_coeff mca file: cannot open '{}'", arg[3]);
@@ -270,8 +276,9 @@ void PairMCA::read_material_file(int narg, char **arg)
       mixes[{words[1], words[2]}] = c;
       mixes[{words[2], words[1]}] = c;
     } else {
-      error->all(FLERR, "{}: expected 'material NAME key value ...' or 'mix NAME1 NAME2 key "
-                        "value ...', got '{}'",
+      error->all(FLERR,
+                 "{}: expected 'material NAME key value ...' or 'mix NAME1 NAME2 key "
+                 "value ...', got '{}'",
                  where, utils::trim(raw));
     }
   }
@@ -338,8 +345,9 @@ double PairMCA::init_one(int i, int j)
 {
   if (!given[i][j]) {
     if (!given[i][i] || !given[j][j])
-      error->all(FLERR, "pair_coeff mca: coefficients for types {} {} not set (neither given "
-                        "nor mixable from {} {} and {} {})",
+      error->all(FLERR,
+                 "pair_coeff mca: coefficients for types {} {} not set (neither given "
+                 "nor mixable from {} {} and {} {})",
                  i, j, i, i, j, j);
     const Coeffs &a = param[i][i], &b = param[j][j];
     param[i][j].k = sqrt(a.k * b.k);
@@ -386,8 +394,9 @@ void PairMCA::check_time_step()
   if (rate2_all <= 0.0) return;
   const double dt_max = 0.1 * 2.0 * MathConst::MY_PI / sqrt(rate2_all);
   if (update->dt > dt_max && comm->me == 0)
-    error->warning(FLERR, "pair_style mca: timestep {} exceeds {:.4g} = 0.1 * 2 pi / w_max of the "
-                          "stiffest automaton (w_max^2 = {:.4g})",
+    error->warning(FLERR,
+                   "pair_style mca: timestep {} exceeds {:.4g} = 0.1 * 2 pi / w_max of the "
+                   "stiffest automaton (w_max^2 = {:.4g})",
                    update->dt, dt_max, rate2_all);
 }
 
@@ -421,7 +430,9 @@ void PairMCA::compute(int eflag, int vflag)
   const int *type = atom->type;
   const tagint *tag = atom->tag;
   const int nlocal = atom->nlocal;
-  const double dt = update->dt;
+  // as LAMMPS's granular styles: the force evaluation of a run's setup does not advance the
+  // shear histories, so a run split by a restart integrates them exactly like an unsplit one
+  const double dt = update->setupflag ? 0.0 : update->dt;
   const int inum = list->inum;
   const int *ilist = list->ilist, *numneigh = list->numneigh;
   int **firstneigh = list->firstneigh;
@@ -489,8 +500,8 @@ void PairMCA::compute(int eflag, int vflag)
     const double chi = param[type[i]][type[i]].chi;
     pressure[i] = MCA::automaton_pressure(chi, strain_sum[i], nbonded[i]);
     if (eflag && chi != 0.0) {
-      const double e = MCA::volume_energy(chi, MCA::volume_scale(radius[i]), strain_sum[i],
-                                          nbonded[i]);
+      const double e =
+          MCA::volume_energy(chi, MCA::volume_scale(radius[i]), strain_sum[i], nbonded[i]);
       if (eflag_global) eng_vdwl += e;
       if (eflag_atom) eatom[i] += e;
     }
@@ -531,8 +542,9 @@ void PairMCA::compute(int eflag, int vflag)
           if (m < 0) {
             m = av->add_bond(a, side ? tag[i] : tag[j], AtomVecMCA::CONTACT, radsum, nullptr);
             if (m < 0)
-              error->one(FLERR, "pair_style mca: atom {} has more than atom_style mca maxbond = {} "
-                                "bonds and contacts; use a larger maxbond",
+              error->one(FLERR,
+                         "pair_style mca: atom {} has more than atom_style mca maxbond = {} "
+                         "bonds and contacts; use a larger maxbond",
                          tag[a], av->maxbond());
           } else if (!(av->state[a][m] & AtomVecMCA::CONTACT)) {
             av->state[a][m] |= AtomVecMCA::CONTACT;
@@ -563,14 +575,16 @@ void PairMCA::compute(int eflag, int vflag)
       f_normal += MCA::normal_damping(c.eta_n, dv, n);
 
       // tangential: viscous + shear spring on the shear-angle history (kept in the tangent plane)
-      const Vec3 dv_t = MCA::tangential_slip_velocity(dv, vec(omega[i]), vec(omega[j]), q_i, q_j, n);
+      const Vec3 dv_t =
+          MCA::tangential_slip_velocity(dv, vec(omega[i]), vec(omega[j]), q_i, q_j, n);
       Vec3 gamma(av->gamma_x[i][mi], av->gamma_y[i][mi], av->gamma_z[i][mi]);
       MCA::rotate_history(gamma, n);
-      gamma += MCA::shear_angle_rate(r, dv_t) * dt;
+      const double r_ref = bonded ? av->r0[i][mi] : radsum;
+      gamma += MCA::shear_angle_rate(r_ref, dv_t) * dt;
       const Vec3 f_viscous = MCA::viscous_force(c.eta, r, dv_t);
       Vec3 f_tangential = f_viscous + MCA::shear_force(c.g, gamma);
       if (!bonded) MCA::coulomb_cap(c.mu, f_normal.norm(), c.g, f_viscous, gamma, f_tangential);
-      if (bonded && eflag) evdwl += MCA::shear_energy(c.g, r, gamma);
+      if (bonded && eflag) evdwl += MCA::shear_energy(c.g, r_ref, gamma);
 
       av->gamma_x[i][mi] = gamma[0];
       av->gamma_y[i][mi] = gamma[1];
@@ -596,7 +610,6 @@ void PairMCA::compute(int eflag, int vflag)
   }
 
   for (int i = 0; i < nlocal; i++) av->compact(i);
-  if (vflag_fdotr) virial_fdotr_compute();
 }
 
 /* ----------------------------------------------------------------------
@@ -609,11 +622,20 @@ void PairMCA::check_bonds_seen()
   for (int i = 0; i < atom->nlocal; i++)
     for (int m = 0; m < av->nbond[i]; m++) {
       int &s = av->state[i][m];
-      if ((s & AtomVecMCA::BONDED) && !(s & AtomVecMCA::SEEN))
+      if ((s & AtomVecMCA::BONDED) && !(s & AtomVecMCA::SEEN)) {
+        const int j = atom->map(av->partner[i][m]);
+        double r = -1.0;
+        if (j >= 0) {
+          const int jc = domain->closest_image(i, j);
+          r = (vec(atom->x[jc]) - vec(atom->x[i])).norm();
+        }
         error->one(FLERR,
-                   "pair_style mca: bonded partner {} of atom {} is not in the neighbor list "
-                   "(bond cutoff {:.6g}); increase the neighbor skin or check the bond data",
-                   av->partner[i][m], atom->tag[i], max_bond_cut);
+                   "pair_style mca: bonded partner {} of atom {} (distance {}) is not in the "
+                   "neighbor list (bond cutoff {:.6g}); increase the neighbor skin or check the "
+                   "bond data",
+                   av->partner[i][m], atom->tag[i], r >= 0.0 ? fmt::format("{:.6g}", r) : "unknown",
+                   max_bond_cut);
+      }
       s &= ~AtomVecMCA::SEEN;
     }
 }
@@ -642,8 +664,7 @@ double PairMCA::single(int i, int j, int itype, int jtype, double rsq, double /*
 
 /* ---------------------------------------------------------------------- */
 
-int PairMCA::pack_forward_comm(int n, int *sendlist, double *buf, int /*pbc_flag*/,
-                               int * /*pbc*/)
+int PairMCA::pack_forward_comm(int n, int *sendlist, double *buf, int /*pbc_flag*/, int * /*pbc*/)
 {
   for (int k = 0; k < n; k++) buf[k] = pressure[sendlist[k]];
   return n;
@@ -722,9 +743,9 @@ void PairMCA::write_data_all(FILE *fp)
 void *PairMCA::extract(const char *name, int &dim)
 {
   dim = 0;
-  if (strcmp(name, "mca_pressure") == 0) return (void *) pressure;
-  if (strcmp(name, "mca_strain_sum") == 0) return (void *) strain_sum;
-  if (strcmp(name, "mca_nbonded") == 0) return (void *) nbonded;
+  if (strcmp(name, "mca_pressure") == 0) return (void *)pressure;
+  if (strcmp(name, "mca_strain_sum") == 0) return (void *)strain_sum;
+  if (strcmp(name, "mca_nbonded") == 0) return (void *)nbonded;
   return nullptr;
 }
 
@@ -733,5 +754,5 @@ void *PairMCA::extract(const char *name, int &dim)
 double PairMCA::memory_usage()
 {
   return Pair::memory_usage() + double(nmax) * (2 * sizeof(double) + sizeof(int)) +
-      double(maxpairs) * sizeof(int);
+         double(maxpairs) * sizeof(int);
 }

@@ -36,7 +36,7 @@ bool ends_with(const std::string &s, const std::string &suffix)
          s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
-} // namespace
+}    // namespace
 
 /* ---------------------------------------------------------------------- */
 
@@ -85,12 +85,12 @@ ReadDataMCA::Scan ReadDataMCA::scan(const std::string &file, int natoms_values, 
 {
   Scan result;
   std::ifstream in(file);
-  if (!in) return result; // LAMMPS's read_data reports unreadable files
+  if (!in) return result;    // LAMMPS's read_data reports unreadable files
 
   std::string line;
   long long natoms = 0;
   bool in_header = true;
-  std::getline(in, line); // title line
+  std::getline(in, line);    // title line
   while (std::getline(in, line)) {
     const std::string text = utils::trim(utils::trim_comment(line));
     if (text.empty()) continue;
@@ -109,7 +109,7 @@ ReadDataMCA::Scan ReadDataMCA::scan(const std::string &file, int natoms_values, 
     const int nvalues = atoms ? natoms_values : nvel_values;
     const char *format =
         atoms ? "atom-ID atom-type diameter density x y z [ix iy iz]" : "atom-ID vx vy vz wx wy wz";
-    std::getline(in, line); // blank line after the section keyword
+    std::getline(in, line);    // blank line after the section keyword
     int expected = -1;
     for (long long k = 1; k <= natoms && std::getline(in, line); k++) {
       const int n = int(utils::count_words(utils::trim_comment(line)));

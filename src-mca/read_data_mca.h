@@ -23,12 +23,12 @@ class ReadDataMCA : public Command {
 
  private:
   struct Scan {
-    bool has_bonds = false; // header has "N mca bonds"
-    std::string problem;    // first malformed line, empty if none
+    bool has_bonds = false;    // header has "N mca bonds"
+    std::string problem;       // first malformed line, empty if none
   };
   Scan scan(const std::string &file, int natoms_values, int nvel_values);
 };
 
-} // namespace LAMMPS_NS
+}    // namespace LAMMPS_NS
 
 #endif

@@ -10,6 +10,7 @@
 #include "mca_styles.h"
 
 #include <gtest/gtest.h>
+#include <cstdlib>
 #include <mpi.h>
 #include <string>
 #include <vector>
@@ -26,8 +27,10 @@ class LammpsTest : public ::testing::Test {
   {
     MPI_Comm_rank(MPI_COMM_WORLD, &me);
     MPI_Comm_size(MPI_COMM_WORLD, &nprocs);
-    const char *args[] = {"mca_test", "-log", "none", "-screen", "none", "-nocite"};
-    lmp = new LAMMPS_NS::LAMMPS(6, const_cast<char **>(args), MPI_COMM_WORLD);
+    // MCA_TEST_VERBOSE=1 shows LAMMPS's screen output (error messages) when debugging
+    const bool verbose = getenv("MCA_TEST_VERBOSE") != nullptr;
+    const char *args[] = {"mca_test", "-log", "none", "-nocite", "-screen", "none"};
+    lmp = new LAMMPS_NS::LAMMPS(verbose ? 4 : 6, const_cast<char **>(args), MPI_COMM_WORLD);
     ASSERT_TRUE(LAMMPS_NS::MCAStyles::registered(lmp));
   }
   void TearDown() override { delete lmp; }
@@ -55,6 +58,6 @@ inline long long sum_all(long long local)
   return total;
 }
 
-} // namespace MCATest
+}    // namespace MCATest
 
 #endif

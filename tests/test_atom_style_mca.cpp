@@ -27,7 +27,7 @@ using MCATest::sum_all;
 
 namespace {
 
-constexpr int LATTICE_N = 8; // atoms per box edge; box is periodic, 8 x 8 x 8
+constexpr int LATTICE_N = 8;    // atoms per box edge; box is periodic, 8 x 8 x 8
 constexpr int NATOMS = LATTICE_N * LATTICE_N * LATTICE_N;
 
 struct Entry {
@@ -56,12 +56,12 @@ std::vector<Entry> rule_entries(tagint t, tagint natoms)
 
 // per-atom state that a round trip must preserve, indexed by tag, identical on all ranks
 struct Snapshot {
-  static constexpr int NV = 12; // x(3) v(3) omega(3) radius rmass image
+  static constexpr int NV = 12;    // x(3) v(3) omega(3) radius rmass image
   std::vector<double> values;
   bool operator==(const Snapshot &o) const { return values == o.values; }
 };
 
-} // namespace
+}    // namespace
 
 class AtomStyleMCA : public MCATest::LammpsTest {
  protected:
@@ -299,7 +299,7 @@ TEST_F(AtomStyleMCA, FullBondListRefusesEntries)
     EXPECT_EQ(av->find_bond(i, 1003), 3);
     EXPECT_EQ(av->find_bond(i, 2000), -1);
   }
-  command("run 100 post no"); // migrations with full lists
+  command("run 100 post no");    // migrations with full lists
   long long bad = 0;
   for (int i = 0; i < lmp->atom->nlocal; i++) {
     bad += av->nbond[i] != 4;

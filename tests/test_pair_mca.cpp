@@ -48,9 +48,8 @@ class PairMCATest : public MCATest::LammpsTest {
               "region box block -5 5 -5 5 -5 5", "create_box 1 box",
               "create_atoms 1 single 0 0 0 units box",
               "create_atoms 1 single " + num(r) + " 0 0 units box",
-              "set atom * diameter 1.0 density 1.0", "pair_style mca",
-              "pair_coeff 1 1 " + coeffs, "neighbor 0.3 bin",
-              "neigh_modify every 1 delay 0 check yes"});
+              "set atom * diameter 1.0 density 1.0", "pair_style mca", "pair_coeff 1 1 " + coeffs,
+              "neighbor 0.3 bin", "neigh_modify every 1 delay 0 check yes"});
     if (bond) command("mca_bonds create all all tol 0.049");
   }
 
@@ -138,8 +137,8 @@ TEST_F(PairMCATest, BondedDimerPeriodMatchesSpringMassFormula)
     const double k_eff = 100.0 + 2.0 * chi * area / (3.0 * r0 * r0);
     const double period = 2.0 * MY_PI * std::sqrt(0.5 * MASS / k_eff);
     const double dt = period / 1000.0;    // velocity Verlet period error (w dt)^2/24 ~ 2e-6
-    commands({"set atom 2 x 1.01", "fix move all nve/sphere",
-              "timestep " + num(dt), "variable gap equal x[2]-x[1]-1.0"});
+    commands({"set atom 2 x 1.01", "fix move all nve/sphere", "timestep " + num(dt),
+              "variable gap equal x[2]-x[1]-1.0"});
     const std::string file = scratch("gap");
     command("fix rec all print 1 \"${gap}\" file " + file + " screen no");
     command("run 10000 post no");    // ~10 periods
@@ -207,8 +206,7 @@ TEST_F(PairMCATest, SlowlyStretchedBondSurvivesReneighboring)
   const int nsteps = 5000;
   const double speed = (target - r0) / (nsteps * 0.001);
   commands({"neighbor 0.002 bin", "neigh_modify every 1 delay 0 check yes", "timestep 0.001",
-            "group pulled id 2",
-            "fix pull pulled move linear " + num(speed) + " 0 0 units box",
+            "group pulled id 2", "fix pull pulled move linear " + num(speed) + " 0 0 units box",
             "run " + std::to_string(nsteps) + " post no"});
   EXPECT_NEAR(x_of(2) - x_of(1), target, 1e-9);
   EXPECT_EQ(bonded_entries(1), 1);
@@ -236,8 +234,8 @@ TEST_F(PairMCATest, HeadOnCollisionMatchesSpringDashpot)
     const double v0 = 0.05;
     commands({"velocity all set 0 0 0", "group left id 1", "group right id 2",
               "velocity left set " + num(v0) + " 0 0", "velocity right set " + num(-v0) + " 0 0",
-              "fix move all nve/sphere", "timestep " + num(dt),
-              "variable gap equal x[2]-x[1]-1.0", "variable vrel equal vx[2]-vx[1]"});
+              "fix move all nve/sphere", "timestep " + num(dt), "variable gap equal x[2]-x[1]-1.0",
+              "variable vrel equal vx[2]-vx[1]"});
     const std::string file = scratch("collision");
     command("fix rec all print 1 \"${gap} ${vrel}\" file " + file + " screen no");
     const int nsteps = int((0.002 / (2 * v0) + 1.5 * t_contact) / dt);
@@ -249,13 +247,15 @@ TEST_F(PairMCATest, HeadOnCollisionMatchesSpringDashpot)
       char line[256];
       double a, b;
       while (fgets(line, sizeof(line), fp))
-        if (line[0] != '#' && sscanf(line, "%lf %lf", &a, &b) == 2) gap.push_back(a), vrel.push_back(b);
+        if (line[0] != '#' && sscanf(line, "%lf %lf", &a, &b) == 2)
+          gap.push_back(a), vrel.push_back(b);
       fclose(fp);
       std::remove(file.c_str());
       // contact: gap < 0, start and end interpolated linearly between samples
       double t_in = -1.0, t_out = -1.0;
       for (size_t s = 1; s < gap.size(); s++) {
-        if (t_in < 0 && gap[s - 1] >= 0 && gap[s] < 0) t_in = s - 1 + gap[s - 1] / (gap[s - 1] - gap[s]);
+        if (t_in < 0 && gap[s - 1] >= 0 && gap[s] < 0)
+          t_in = s - 1 + gap[s - 1] / (gap[s - 1] - gap[s]);
         if (t_in >= 0 && gap[s - 1] < 0 && gap[s] >= 0) {
           t_out = s - 1 + gap[s - 1] / (gap[s - 1] - gap[s]);
           break;
@@ -275,28 +275,35 @@ TEST_F(PairMCATest, HeadOnCollisionMatchesSpringDashpot)
 
 /* ----------------------------------------------------------------------
    imposed spin: both automata spinning +z about their centres, bonded along x.
-   Reference (article eqs., sign fixed as in DESIGN.md): j's surface slides at
-   dv_t = -r w y relative to i's, F_i = -(eta + 2 g dt) w y after the first step,
-   torques on both = (r/2) x cross F_i = M = 1/2 r_ij cross (F_v + F_s)
+   Reference (article eqs., signs fixed as in DESIGN.md): j's surface slides at
+   dv_t = -r w y relative to i's; F_v,i = (eta/r) dv_t = -eta w y; one step later the
+   shear angle is Gamma = (2/r0) dv_t dt and F_s,i = g Gamma; torques on both automata
+   M = 1/2 r_ij x (F_v + F_s) = (r/2) x x F_i.  (A run's setup does not advance histories.)
 ------------------------------------------------------------------------- */
 
 TEST_F(PairMCATest, ImposedSpinGivesArticleShearForceAndTorque)
 {
   const double eta = 0.7, g = 30.0, w = 0.4, dt = 1e-3, r = 1.0;
   make_dimer(r, "k 100 eps_max 0.05 eta " + num(eta) + " g " + num(g));
-  commands({"set atom * omega 0 0 " + num(w), "timestep " + num(dt), "run 0 post no"});
-  const double fy_expected = -(eta + 2.0 * g * dt) * w;
-  auto fy = [&](tagint id) {
-    return atom_value(id, [](Atom *a, int i) { return a->f[i][1]; });
-  };
+  auto fy = [&](tagint id) { return atom_value(id, [](Atom *a, int i) { return a->f[i][1]; }); };
   auto tz = [&](tagint id) {
     return atom_value(id, [](Atom *a, int i) { return a->torque[i][2]; });
   };
+  commands({"set atom * omega 0 0 " + num(w), "timestep " + num(dt), "run 0 post no"});
+  EXPECT_NEAR(fy(1), -eta * w, 1e-13);
+  EXPECT_NEAR(fy(2), eta * w, 1e-13);
+  EXPECT_NEAR(tz(1), 0.5 * r * (-eta * w), 1e-13);
+  EXPECT_NEAR(tz(2), 0.5 * r * (-eta * w), 1e-13);
+  EXPECT_NEAR(fx_of(1), 0.0, 1e-13);
+
+  // one step with the spins held fixed (no integrator): the shear angle has grown by
+  // (2/r0) dv_t dt, so F_1 = -(eta + 2 g dt) w y
+  command("run 1 post no");
+  const double fy_expected = -(eta + 2.0 * g * dt) * w;
   EXPECT_NEAR(fy(1), fy_expected, 1e-13);
   EXPECT_NEAR(fy(2), -fy_expected, 1e-13);
   EXPECT_NEAR(tz(1), 0.5 * r * fy_expected, 1e-13);
   EXPECT_NEAR(tz(2), 0.5 * r * fy_expected, 1e-13);
-  EXPECT_NEAR(fx_of(1), 0.0, 1e-13);
 }
 
 /* ----------------------------------------------------------------------

@@ -1,0 +1,415 @@
+/* ----------------------------------------------------------------------
+   pair_style mca on bonded blocks: conservation laws, elastic constants of the volume
+   force against the exact lattice sums of its energy, and identical results across
+   MPI rank counts, processor grids, newton settings, restarts and data files.
+------------------------------------------------------------------------- */
+
+#include "mca_test_lammps.h"
+
+#include "atom.h"
+#include "atom_vec_mca.h"
+#include "compute.h"
+#include "force.h"
+#include "math_const.h"
+#include "modify.h"
+#include "pair_mca.h"
+#include "update.h"
+
+#include <algorithm>
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <random>
+#include <vector>
+
+using namespace LAMMPS_NS;
+using MathConst::MY_PI;
+using MCATest::sum_all;
+
+namespace {
+
+std::string num(double value)
+{
+  char buf[32];
+  snprintf(buf, sizeof(buf), "%.17g", value);
+  return buf;
+}
+
+const double FCC_DENSITY = std::sqrt(2.0);    // lj lattice fcc: a = (4/rho)^(1/3) = sqrt(2), d = 1
+
+// per-atom x, v, omega on every rank, row row_of_tag[tag] (default: tag - 1); the sum over
+// ranks of their disjoint rows is exact
+std::vector<double> gather_state(Atom *atom, const std::vector<int> &row_of_tag = {})
+{
+  std::vector<double> local(9 * atom->natoms, 0.0), all(local.size());
+  for (int i = 0; i < atom->nlocal; i++) {
+    const int row = row_of_tag.empty() ? atom->tag[i] - 1 : row_of_tag[atom->tag[i]];
+    for (int k = 0; k < 3; k++) {
+      local[9 * row + k] = atom->x[i][k];
+      local[9 * row + 3 + k] = atom->v[i][k];
+      local[9 * row + 6 + k] = atom->omega[i][k];
+    }
+  }
+  MPI_Allreduce(local.data(), all.data(), int(local.size()), MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+  return all;
+}
+
+// largest difference of two states relative to the largest magnitude of each quantity
+double max_relative_difference(const std::vector<double> &a, const std::vector<double> &b)
+{
+  double worst = 0.0;
+  for (int q = 0; q < 9; q += 3) {
+    double scale = 0.0, diff = 0.0;
+    for (size_t r = 0; r < a.size(); r += 9)
+      for (int k = q; k < q + 3; k++) {
+        scale = std::max(scale, std::fabs(a[r + k]));
+        diff = std::max(diff, std::fabs(a[r + k] - b[r + k]));
+      }
+    if (scale > 0.0) worst = std::max(worst, diff / scale);
+  }
+  return worst;
+}
+
+}    // namespace
+
+class MCABlock : public MCATest::LammpsTest {
+ protected:
+  // bonded fcc block of touching automata (d = 1), nx x ny x nz cells, free boundaries
+  void make_block(int nx, int ny, int nz, const std::string &coeffs, const std::string &extra = "",
+                  const std::string &boundary = "f f f")
+  {
+    commands(
+        {"units lj", "atom_style mca maxbond 24", "boundary " + boundary, "comm_modify vel yes",
+         extra, "lattice fcc " + num(FCC_DENSITY),
+         "region box block -2 " + std::to_string(nx + 2) + " -2 " + std::to_string(ny + 2) +
+             " -2 " + std::to_string(nz + 2),
+         "create_box 1 box",
+         "region solid block 0 " + num(nx - 0.01) + " 0 " + num(ny - 0.01) + " 0 " + num(nz - 0.01),
+         "create_atoms 1 region solid", "set atom * diameter 1.0 density 1.0", "pair_style mca",
+         "pair_coeff 1 1 " + coeffs, "neighbor 0.3 bin", "neigh_modify every 1 delay 0 check yes",
+         "mca_bonds create all all tol 0.01"});
+  }
+
+  // reproducible random spins, the same whatever the decomposition (seeded by atom ID)
+  void random_spins(double scale)
+  {
+    for (int i = 0; i < lmp->atom->nlocal; i++) {
+      std::mt19937 gen(1234 + lmp->atom->tag[i]);
+      std::uniform_real_distribution<double> u(-scale, scale);
+      for (int k = 0; k < 3; k++) lmp->atom->omega[i][k] = u(gen);
+    }
+  }
+
+  double scalar(const std::string &id)
+  {
+    return lmp->modify->compute[lmp->modify->find_compute(id)]->compute_scalar();
+  }
+
+  // total linear momentum and angular momentum (orbital + spin) about the origin
+  void momenta(Eigen::Vector3d &p, Eigen::Vector3d &l, double &p_scale)
+  {
+    Atom *a = lmp->atom;
+    double local[7] = {0, 0, 0, 0, 0, 0, 0}, all[7];
+    for (int i = 0; i < a->nlocal; i++) {
+      const double m = a->rmass[i], inertia = 0.4 * m * a->radius[i] * a->radius[i];
+      const Eigen::Vector3d x(a->x[i][0], a->x[i][1], a->x[i][2]);
+      const Eigen::Vector3d v(a->v[i][0], a->v[i][1], a->v[i][2]);
+      const Eigen::Vector3d w(a->omega[i][0], a->omega[i][1], a->omega[i][2]);
+      const Eigen::Vector3d li = m * x.cross(v) + inertia * w;
+      for (int k = 0; k < 3; k++) local[k] += m * v[k], local[3 + k] += li[k];
+      local[6] += m * v.norm();
+    }
+    MPI_Allreduce(local, all, 7, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+    p = Eigen::Vector3d(all[0], all[1], all[2]);
+    l = Eigen::Vector3d(all[3], all[4], all[5]);
+    p_scale = all[6];
+  }
+
+  // total energy sampled every `every` steps over nsteps
+  std::vector<double> energy_series(int nsteps, int every)
+  {
+    std::vector<double> e;
+    for (int s = 0; s < nsteps; s += every) {
+      command("run " + std::to_string(every) + " pre no post no");
+      e.push_back(scalar("ke") + scalar("erot") + scalar("pe"));
+    }
+    return e;
+  }
+};
+
+/* ----------------------------------------------------------------------
+   undamped bonded block (Hooke + volume + shear springs): total energy, linear and
+   angular momentum conserved.  Reference: Noether; tolerance for energy is the issue's
+   1e-4 relative drift over 1e5 steps, momenta to accumulated round-off.
+------------------------------------------------------------------------- */
+
+TEST_F(MCABlock, UndampedBlockConservesEnergyAndMomenta)
+{
+  make_block(2, 2, 2, "k 1000 eps_max 0.3 chi 100 g 200");
+  ASSERT_GT(lmp->atom->natoms, 30);
+  random_spins(0.2);
+  // w_max^2 ~ Z 2 k_eff / m = 12 * 2 * 1052 / 0.524: dt = 0.005 * 2 pi / w_max keeps the
+  // bounded velocity-Verlet fluctuation, (w dt)^2 / 8 ~ 1e-4, below the drift tolerance
+  const double dt = 0.005 * 2.0 * MY_PI / std::sqrt(12 * 2 * 1052.0 / (MY_PI / 6));
+  commands({"velocity all create 0.02 87287 mom yes rot yes dist gaussian",
+            "fix move all nve/sphere", "timestep " + num(dt), "compute ke all ke",
+            "compute erot all erotate/sphere", "compute pe all pe", "thermo_style custom step pe",
+            "run 0 post no"});
+  Eigen::Vector3d p0, l0, p1, l1;
+  double ps0, ps1;
+  momenta(p0, l0, ps0);
+
+  const auto e = energy_series(100000, 1000);
+  const double e0 = e.front();
+  // drift: mean of the last tenth minus mean of the first tenth (removes the bounded
+  // O((w dt)^2) fluctuation of velocity Verlet)
+  const size_t tenth = e.size() / 10;
+  double first = 0.0, last = 0.0;
+  for (size_t s = 0; s < tenth; s++) first += e[s] / tenth, last += e[e.size() - 1 - s] / tenth;
+  EXPECT_LT(std::fabs(last - first), 1e-4 * std::fabs(e0));
+
+  momenta(p1, l1, ps1);
+  EXPECT_LT((p1 - p0).norm(), 1e-11 * ps0);
+  EXPECT_LT((l1 - l0).norm(), 1e-10 * l0.norm());
+  EXPECT_EQ(static_cast<PairMCA *>(lmp->force->pair)->nbreaks, 0) << "no bond may break here";
+}
+
+/* ----------------------------------------------------------------------
+   with viscous and normal damping the total energy does not increase (beyond the
+   integrator's bounded fluctuation, measured on the undamped twin of the run)
+------------------------------------------------------------------------- */
+
+TEST_F(MCABlock, DampedBlockNeverGainsEnergy)
+{
+  make_block(2, 2, 2, "k 1000 eps_max 0.3 chi 100 g 200 eta 0.5 eta_n 2.0");
+  random_spins(0.2);
+  const double dt = 0.01 * 2.0 * MY_PI / std::sqrt(12 * 2 * 1052.0 / (MY_PI / 6));
+  commands({"velocity all create 0.02 87287 mom yes rot yes dist gaussian",
+            "fix move all nve/sphere", "timestep " + num(dt), "compute ke all ke",
+            "compute erot all erotate/sphere", "compute pe all pe", "thermo_style custom step pe",
+            "run 0 post no"});
+  const double e0 = scalar("ke") + scalar("erot") + scalar("pe");
+  const auto e = energy_series(20000, 20);
+  // the undamped run fluctuates by < 1e-3 e0 at this dt (velocity Verlet, (w dt)^2 / 8)
+  double highest = e0;
+  for (double value : e) {
+    EXPECT_LE(value, highest + 1e-3 * e0);
+    highest = std::max(highest, value);
+  }
+  EXPECT_LT(e.back(), 0.5 * e0) << "damping must dissipate";
+}
+
+/* ----------------------------------------------------------------------
+   elastic response of a periodic fcc crystal of bonded automata under uniaxial strain.
+   Reference: stress = derivative of the pair energies at affine strain, summed exactly over
+   the 12 fcc bonds of an automaton: Hooke 1/2 k (r - r0)^2 per bond, volume energy
+   1/2 chi D M A xi^2 per automaton (A = 2 pi R^3), DESIGN.md sec. 1.  Tolerance 1e-3:
+   the strain (1e-5) makes the neglected nonlinear terms ~1e-5 relative.
+------------------------------------------------------------------------- */
+
+TEST_F(MCABlock, UniaxialStrainStressMatchesLatticeSums)
+{
+  // 12 nearest-neighbour directions of fcc
+  std::vector<Eigen::Vector3d> bonds;
+  for (int a = 0; a < 3; a++)
+    for (int sa : {-1, 1})
+      for (int sb : {-1, 1}) {
+        Eigen::Vector3d n = Eigen::Vector3d::Zero();
+        n[a] = sa;
+        n[(a + 1) % 3] = sb;
+        bonds.push_back(n.normalized());
+      }
+  const double k = 100.0, r0 = 1.0, radius = 0.5, strain = 1e-5;
+  const double v_atom = std::pow(std::sqrt(2.0), 3) / 4.0, area = 2.0 * MY_PI * std::pow(radius, 3);
+
+  for (double chi : {0.0, 50.0, 200.0}) {
+    if (chi > 0.0) command("clear");
+    commands({"units lj", "atom_style mca maxbond 24", "boundary p p p", "comm_modify vel yes",
+              "lattice fcc " + num(FCC_DENSITY), "region box block 0 4 0 4 0 4", "create_box 1 box",
+              "create_atoms 1 box", "set atom * diameter 1.0 density 1.0", "pair_style mca",
+              "pair_coeff 1 1 k 100 eps_max 0.1 chi " + num(chi), "neighbor 0.3 bin",
+              "mca_bonds create all all tol 0.01",
+              "change_box all x scale " + num(1.0 + strain) + " remap",
+              "compute p all pressure NULL virial", "thermo_style custom step pxx",
+              "run 0 post no"});
+    Compute *p = lmp->modify->compute[lmp->modify->find_compute("p")];
+    p->compute_vector();
+
+    // expected stress sigma_ab = (1/V) dE/d eps_ab per automaton, eps = strain e_x e_x
+    Eigen::Matrix3d sigma = Eigen::Matrix3d::Zero(), nn = Eigen::Matrix3d::Zero();
+    double strain_sum = 0.0;
+    for (const auto &n : bonds) {
+      const double bond_strain = strain * n[0] * n[0];    // (r - r0)/r0 to first order
+      sigma += 0.5 * k * r0 * r0 * bond_strain * n * n.transpose();
+      strain_sum += bond_strain;
+      nn += n * n.transpose();
+    }
+    const double xi = strain_sum / (3.0 * bonds.size());
+    sigma += chi * area * xi * nn;    // d/d eps of 1/2 chi D M A xi^2
+    sigma /= v_atom;
+    // LAMMPS pressure is minus the stress
+    EXPECT_NEAR(-p->vector[0], sigma(0, 0), 1e-3 * std::fabs(sigma(0, 0))) << "chi " << chi;
+    EXPECT_NEAR(-p->vector[1], sigma(1, 1), 1e-3 * std::fabs(sigma(1, 1))) << "chi " << chi;
+    EXPECT_NEAR(-p->vector[2], sigma(2, 2), 1e-3 * std::fabs(sigma(2, 2))) << "chi " << chi;
+    if (me == 0)
+      printf("[ fcc      ] k %g chi %g: sigma_xx/eps %.6g sigma_yy/eps %.6g lateral ratio %.4f\n",
+             k, chi, -p->vector[0] / strain, -p->vector[1] / strain,
+             p->vector[1] / (p->vector[0] + p->vector[1]));
+  }
+}
+
+/* ----------------------------------------------------------------------
+   a bonded bar pulled apart at its ends: bonds break near the middle, across sub-domain
+   boundaries.  The state after the run must not depend on the decomposition (1, 2, 4 ranks,
+   processor grids), on newton, or on splitting the run by restart or data files.
+   Tolerance 1e-10 relative (round-off of different summation orders, grown over the run).
+------------------------------------------------------------------------- */
+
+class MCAPulledBar : public MCABlock {
+ protected:
+  static constexpr int NSTEPS = 3000;
+  std::string coeffs = "k 1000 eps_max 0.02 chi 50 g 100 eta 0.2 eta_n 0.5 mu 0.5";
+
+  // stretched from the start: v_x grows linearly from -3 to +3 along the bar (plus a small
+  // thermal noise); the bar cracks and its fragments fly apart (shrink-wrapped boundaries)
+  void setup_bar(const std::string &extra)
+  {
+    make_block(6, 3, 3, coeffs, extra, "s s s");
+    commands({"velocity all create 0.001 4928459 loop geom", "variable vpull atom 3.0*(x-4.2)/4.2",
+              "velocity all set v_vpull NULL NULL sum yes units box"});
+    fixes();
+  }
+  void fixes() { commands({"fix move all nve/sphere", "timestep 0.002", "thermo 1000"}); }
+
+  long long broken_bonds()
+  {
+    auto *av = dynamic_cast<AtomVecMCA *>(lmp->atom->avec);
+    long long n = 0;
+    for (int i = 0; i < lmp->atom->nlocal; i++)
+      for (int m = 0; m < av->nbond[i]; m++)
+        n += (av->state[i][m] & AtomVecMCA::WAS_BONDED) && !(av->state[i][m] & AtomVecMCA::BONDED);
+    return sum_all(n) / 2;
+  }
+
+  // create_atoms numbers atoms in an order that depends on the decomposition: compare atoms
+  // by their initial lattice site (row = rank of the site among all sites) instead of by ID
+  std::vector<int> row_of_tag;
+  void number_by_site()
+  {
+    Atom *atom = lmp->atom;
+    const double half = std::sqrt(2.0) / 2.0;    // fcc sites are on a grid of a/2
+    std::vector<double> site(atom->natoms + 1, 0.0), all(site.size());
+    for (int i = 0; i < atom->nlocal; i++) {
+      const long ix = lround(atom->x[i][0] / half), iy = lround(atom->x[i][1] / half),
+                 iz = lround(atom->x[i][2] / half);
+      site[atom->tag[i]] = double(ix + 1000 * (iy + 1000 * iz));
+    }
+    MPI_Allreduce(site.data(), all.data(), int(site.size()), MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+    std::vector<double> sorted(all.begin() + 1, all.end());
+    std::sort(sorted.begin(), sorted.end());
+    row_of_tag.assign(all.size(), 0);
+    for (size_t t = 1; t < all.size(); t++)
+      row_of_tag[t] = int(std::lower_bound(sorted.begin(), sorted.end(), all[t]) - sorted.begin());
+  }
+
+  std::vector<double> run_bar(const std::string &extra)
+  {
+    setup_bar(extra);
+    number_by_site();
+    command("run " + std::to_string(NSTEPS) + " post no");
+    return gather_state(lmp->atom, row_of_tag);
+  }
+};
+
+TEST_F(MCAPulledBar, SameResultOnAnyRankCount)
+{
+  const auto state = run_bar("");
+  const long long broken = broken_bonds();
+  ASSERT_GT(broken, 10) << "the bar must crack for this test";
+  const std::string ref = "mca_pulled_bar.reference";    // written by the 1-rank run
+  if (nprocs == 1) {
+    if (me == 0) {
+      std::ofstream out(ref, std::ios::binary);
+      out.write(reinterpret_cast<const char *>(&broken), sizeof(broken));
+      out.write(reinterpret_cast<const char *>(state.data()), state.size() * sizeof(double));
+    }
+    return;
+  }
+  std::ifstream in(ref, std::ios::binary);
+  ASSERT_TRUE(in.good()) << "run the 1-rank case first (ctest does: fixture mca_pulled_bar)";
+  long long broken_ref = 0;
+  std::vector<double> state_ref(state.size());
+  in.read(reinterpret_cast<char *>(&broken_ref), sizeof(broken_ref));
+  in.read(reinterpret_cast<char *>(state_ref.data()), state_ref.size() * sizeof(double));
+  EXPECT_EQ(broken, broken_ref);
+  EXPECT_LT(max_relative_difference(state, state_ref), 1e-10);
+}
+
+TEST_F(MCAPulledBar, SameResultOnOtherProcessorGrids)
+{
+  if (nprocs == 1) GTEST_SKIP() << "needs several ranks";
+  const auto state = run_bar("");
+  const long long broken = broken_bonds();
+  for (const char *grid : {"processors 1 * *", "processors * 1 1", "processors * * 1"}) {
+    command("clear");
+    const auto other = run_bar(grid);
+    EXPECT_EQ(broken_bonds(), broken) << grid;
+    EXPECT_LT(max_relative_difference(state, other), 1e-10) << grid;
+  }
+}
+
+TEST_F(MCAPulledBar, NewtonOnAndOffIdentical)
+{
+  const auto on = run_bar("newton on");
+  command("clear");
+  const auto off = run_bar("newton off");
+  // the pair list pairs like newton off either way: identical to the last bit
+  EXPECT_EQ(on, off);
+}
+
+// Each `run` starts with a setup that re-evaluates forces with full-step velocities, while
+// velocity Verlet evaluates them at half-step velocities within a run (as for LAMMPS's granular
+// styles).  So with velocity-dependent (damping) forces a split run is compared with the same
+// split made by two run commands; without damping it must match the unsplit run.
+TEST_F(MCAPulledBar, RunSplitByRestartOrDataFileMatchesUnsplit)
+{
+  for (bool damped : {false, true}) {
+    coeffs = damped ? "k 1000 eps_max 0.02 chi 50 g 100 eta 0.2 eta_n 0.5 mu 0.5"
+                    : "k 1000 eps_max 0.02 chi 50 g 100 mu 0.5";
+    command("clear");
+    setup_bar("");
+    if (damped) {
+      command("run " + std::to_string(NSTEPS / 2) + " post no");
+      command("run " + std::to_string(NSTEPS - NSTEPS / 2) + " post no");
+    } else {
+      command("run " + std::to_string(NSTEPS) + " post no");
+    }
+    const auto reference = gather_state(lmp->atom);
+    const long long broken = broken_bonds();
+    ASSERT_GT(broken, 10);
+    for (const std::string how : {"restart", "data"}) {
+      command("clear");
+      setup_bar("");
+      const std::string file = scratch(how);
+      command("run " + std::to_string(NSTEPS / 2) + " post no");
+      command((how == "restart" ? "write_restart " : "write_data ") + file);
+      command("clear");
+      if (how == "restart") {
+        commands({"read_restart " + file, "comm_modify vel yes"});
+      } else {
+        commands({"units lj", "atom_style mca maxbond 24", "boundary s s s", "comm_modify vel yes",
+                  "pair_style mca", "read_data " + file});
+      }
+      commands({"neighbor 0.3 bin", "neigh_modify every 1 delay 0 check yes"});
+      fixes();
+      command("run " + std::to_string(NSTEPS - NSTEPS / 2) + " post no");
+      EXPECT_EQ(broken_bonds(), broken) << how << (damped ? " damped" : "");
+      EXPECT_LT(max_relative_difference(reference, gather_state(lmp->atom)), 1e-10)
+          << how << (damped ? " damped" : "");
+      MPI_Barrier(MPI_COMM_WORLD);
+      if (me == 0) std::remove(file.c_str());
+    }
+  }
+}
