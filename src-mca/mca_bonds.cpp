@@ -84,6 +84,12 @@ void MCABonds::command(int narg, char **arg)
     for (int i = 0; i < atom->nlocal; i++) maxrad = MAX(maxrad, atom->radius[i]);
     MPI_Allreduce(&maxrad, &maxrad_all, 1, MPI_DOUBLE, MPI_MAX, world);
     const double reach = 2.0 * maxrad_all * (1.0 + tol);
+    // a bond made at (Ri + Rj)(1 + tol) must not be past its breaking strain already
+    for (int it = 1; it <= atom->ntypes; it++)
+      for (int jt = it; jt <= atom->ntypes; jt++)
+        if (tol >= pair->coeffs(it, jt).eps_max)
+          error->all(FLERR, "mca_bonds create: tol {} must be < eps_max {} of types {} {}", tol,
+                     pair->coeffs(it, jt).eps_max, it, jt);
     if (reach > neighbor->cutneighmin)
       error->all(FLERR,
                  "mca_bonds create: tol {} reaches {:.6g}, beyond the neighbor cutoff "
@@ -92,7 +98,7 @@ void MCABonds::command(int narg, char **arg)
   }
   const double *radius = atom->radius;
   double **x = atom->x;
-  const int *mask = atom->mask, *type = atom->type;
+  const int *mask = atom->mask;
   const tagint *tag = atom->tag;
 
   bigint nchanged = 0;
@@ -116,10 +122,6 @@ void MCABonds::command(int narg, char **arg)
       const double dx = x[j][0] - x[i][0], dy = x[j][1] - x[i][1], dz = x[j][2] - x[i][2];
       const double r = sqrt(dx * dx + dy * dy + dz * dz), radsum = radius[i] + radius[j];
       if (r > radsum * (1.0 + tol)) continue;
-      const double eps_max = pair->coeffs(type[i], type[j]).eps_max;
-      if (tol >= eps_max)
-        error->one(FLERR, "mca_bonds create: tol {} must be < eps_max {} of types {} {}", tol,
-                   eps_max, type[i], type[j]);
       const double r0 = r0_current ? r : radsum;
       const int state = AtomVecMCA::BONDED | AtomVecMCA::WAS_BONDED;
       if (m >= 0) {

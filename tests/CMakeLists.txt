@@ -110,3 +110,39 @@ mca_add_gtest(test_pair_mca_block test_pair_mca_block.cpp)
 set_tests_properties(test_pair_mca_block.np1 PROPERTIES FIXTURES_SETUP mca_pulled_bar)
 set_tests_properties(test_pair_mca_block.np2 test_pair_mca_block.np4 PROPERTIES
                      FIXTURES_REQUIRED mca_pulled_bar)
+
+# pair_style mca / pair_coeff / material files / mca_bonds: bad input named in the error
+foreach(np 1 2)
+  foreach(case
+      "coeff|1 1 eps_max 0.1 chi 5|pair_coeff mca: missing required keyword k"
+      "coeff|1 1 k -1 eps_max 0.1|pair_coeff mca: k must be > 0, got -1"
+      "coeff|1 1 k 10 eps_max 0|pair_coeff mca: eps_max must be > 0, got 0"
+      "coeff|1 1 k 10 eps_max 0.1 chi -2|pair_coeff mca: chi must be >= 0, got -2"
+      "coeff|1 1 k 10 eps_max 0.1 foo 3|pair_coeff mca: unknown keyword 'foo'"
+      "coeff|1 1 k 10 eps_max 0.1 chi|pair_coeff mca: keyword chi needs a value"
+      "coeff|1 1 k 10|pair_coeff mca: expected 'I J k K eps_max E"
+      "coeff|1 3 k 10 eps_max 0.1|Numeric index 3 is out of bounds"
+      "coeff|* * file ../../potentials/soil.mca granite|material 'granite' [(]type 1[)] not in"
+      "coeff|* * file nosuchfile.mca clay|pair_coeff mca file: cannot open 'nosuchfile.mca'"
+      "coeff|* * file ../../potentials/soil.mca clay|mca_bonds create: tol 0.01 must be < eps_max 0.0008"
+      "coeff|* * file data/bad_material.mca clay|pair_coeff mca file data/bad_material.mca line 2: k must be > 0, got 0"
+      "style|sphere|mca_bonds requires atom_style mca"
+      "vel|no|pair_style mca requires ghost velocities: use comm_modify vel yes"
+      "pstyle|rebond maybe|pair_style mca: rebond must be yes or no, got maybe"
+      "pstyle|foo|pair_style mca: unknown keyword 'foo' [(]allowed: rebond[)]"
+      "bonds|create all all|mca_bonds create: missing required keyword tol"
+      "bonds|create all all tol 0.06|mca_bonds create: tol 0.06 must be < eps_max 0.05"
+      "bonds|create all all tol -1|mca_bonds create: tol must be >= 0, got -1"
+      "bonds|create all all tol 0.01 r0 middle|mca_bonds create: r0 must be current or contact, got middle"
+      "bonds|explode all all|mca_bonds: unknown mode 'explode' [(]allowed: create break[)]"
+      "bonds|create all nogroup tol 0.01|mca_bonds: group nogroup does not exist")
+    string(REPLACE "|" ";" parts "${case}")
+    list(GET parts 0 var)
+    list(GET parts 1 value)
+    list(GET parts 2 message)
+    string(MAKE_C_IDENTIFIER "${var}_${value}" tag)
+    mca_add_cli_test(pair_${tag} ${np} 1 "${E}.*${message}" -in pair_case.in -var ${var} "${value}")
+  endforeach()
+  mca_add_cli_test(pair_material_file ${np} 0 "^case OK$" -in pair_case.in
+                   -var coeff "* * file ../../potentials/soil.mca loam" -var bonds "create all all tol 0.0002")
+endforeach()
