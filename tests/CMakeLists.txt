@@ -146,3 +146,5 @@ foreach(np 1 2)
   mca_add_cli_test(pair_material_file ${np} 0 "^case OK$" -in pair_case.in
                    -var coeff "* * file ../../potentials/soil.mca loam" -var bonds "create all all tol 0.0002")
 endforeach()
+mca_add_cli_test(pair_timestep_warning 1 0 "^WARNING: pair_style mca: timestep 0.1 exceeds 0.0321"
+                 -in pair_case.in -var dt 0.1)

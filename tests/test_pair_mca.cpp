@@ -339,3 +339,61 @@ TEST_F(PairMCATest, SlidingContactObeysCoulombCap)
   EXPECT_NEAR(std::fabs(fy), mu * fn, 1e-12 * fn);
   EXPECT_NEAR(fx_of(1), -fn, 1e-12 * fn);
 }
+
+/* ----------------------------------------------------------------------
+   rebond yes: a broken bond pressed back to r <= r0 is bonded again (documented criterion)
+------------------------------------------------------------------------- */
+
+TEST_F(PairMCATest, RebondRestoresBondPressedBackToItsLength)
+{
+  make_dimer(1.0, "k 100 eps_max 0.05");
+  commands({"pair_style mca rebond yes", "pair_coeff 1 1 k 100 eps_max 0.05"});
+  auto place = [&](double r) { commands({"set atom 2 x " + num(r), "run 0 post no"}); };
+  place(1.06);
+  EXPECT_EQ(bonded_entries(1), 0);
+  place(1.02);    // between r0 and r_max: stays broken
+  EXPECT_EQ(bonded_entries(1), 0);
+  place(0.999);    // at or inside r0: bonded again, force k (r - r0) with the old r0
+  EXPECT_EQ(bonded_entries(1), 1);
+  EXPECT_EQ(bonded_entries(2), 1);
+  place(1.03);    // and it pulls again in tension
+  EXPECT_NEAR(fx_of(1), 100.0 * 0.03, 1e-12);
+}
+
+/* ----------------------------------------------------------------------
+   per-atom tallies: sum of pe/atom = pe, sum of stress/atom trace = -3 P_virial V;
+   compute pair/local (single()) reports the central bond force k (r - r0)
+------------------------------------------------------------------------- */
+
+TEST_F(PairMCATest, PerAtomEnergyAndStressSumToGlobal)
+{
+  make_dimer(1.0, "k 100 eps_max 0.05 chi 40 g 30 eta 0.5");
+  commands({"set atom 2 x 1.02", "set atom * omega 0 0 0.3", "compute pea all pe/atom",
+            "compute pe all pe", "compute sa all stress/atom NULL virial",
+            "compute p all pressure NULL virial", "compute sum_pe all reduce sum c_pea",
+            "compute sum_s all reduce sum c_sa[1] c_sa[2] c_sa[3]",
+            "compute pl all pair/local dist eng force",
+            "thermo_style custom step c_pe c_sum_pe c_sum_s[1] c_p", "run 1 post no"});
+  auto *modify = lmp->modify;
+  Compute *pe = modify->compute[modify->find_compute("pe")];
+  Compute *sum_pe = modify->compute[modify->find_compute("sum_pe")];
+  Compute *sum_s = modify->compute[modify->find_compute("sum_s")];
+  Compute *press = modify->compute[modify->find_compute("p")];
+  const double e = pe->compute_scalar();
+  EXPECT_GT(e, 0.0);
+  EXPECT_NEAR(sum_pe->compute_scalar(), e, 1e-12 * e);
+  sum_s->compute_vector();
+  press->compute_scalar();
+  const double volume = 10.0 * 10.0 * 10.0;
+  const double trace = sum_s->vector[0] + sum_s->vector[1] + sum_s->vector[2];
+  EXPECT_NEAR(trace, -3.0 * press->scalar * volume, 1e-10 * std::fabs(trace));
+
+  Compute *pl = modify->compute[modify->find_compute("pl")];
+  pl->compute_local();
+  double r = 0.0, f = 0.0, n = pl->size_local_rows;
+  if (pl->size_local_rows > 0) r = pl->array_local[0][0], f = pl->array_local[0][2];
+  double all[3], mine[3] = {r, f, n};
+  MPI_Allreduce(mine, all, 3, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+  ASSERT_EQ(all[2], 1.0) << "one pair";
+  EXPECT_NEAR(std::fabs(all[1]), 100.0 * (all[0] - 1.0), 1e-12);
+}
