@@ -369,7 +369,8 @@ double PairMCA::init_one(int i, int j)
 
 /* ----------------------------------------------------------------------
    warn when dt is too large for the stiffest bond: normal mode w^2 = Z 2 k_eff / m,
-   rotational w^2 = Z 5 k_t / m (k_t = 2 g / r0), viscous rates 2.5 eta / (m R) (DESIGN sec. 1)
+   rotational w^2 = Z 5 k_t / m (k_t = 2 g / r0), viscous rates 2.5 eta / (m R) (rotation) and
+   2 eta_n / m (normal dashpot, reduced mass m/2) (DESIGN sec. 1)
 ------------------------------------------------------------------------- */
 
 void PairMCA::check_time_step()
@@ -386,7 +387,7 @@ void PairMCA::check_time_step()
     if (R <= 0.0 || m <= 0.0) continue;
     const double k_eff = c.k + 2.0 * c.chi * MCA::volume_scale(R) / (MCA::DIMENSION * r0 * r0);
     const double w_n2 = z * 2.0 * k_eff / m, w_rot2 = z * 5.0 * (2.0 * c.g / r0) / m;
-    const double visc = z * 2.5 * MAX(c.eta, c.eta_n) / (m * R);
+    const double visc = z * MAX(2.5 * c.eta / (m * R), 2.0 * c.eta_n / m);
     rate2 = MAX(rate2, MAX(MAX(w_n2, w_rot2), visc * visc));
   }
   double rate2_all = 0.0;

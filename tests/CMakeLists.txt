@@ -148,3 +148,9 @@ foreach(np 1 2)
 endforeach()
 mca_add_cli_test(pair_timestep_warning 1 0 "^WARNING: pair_style mca: timestep 0.1 exceeds 0.0321"
                  -in pair_case.in -var dt 0.1)
+
+# the main example runs and its Young's modulus is within 15 % of the affine estimate
+add_test(NAME example.uniaxial
+         COMMAND sh -c "${CMAKE_SOURCE_DIR}/examples/uniaxial/run.sh $<TARGET_FILE:lmp_mca> -log none -screen none && /usr/bin/python3 ${CMAKE_SOURCE_DIR}/examples/uniaxial/plot.py --check-modulus 24.6e6 0.15")
+set_tests_properties(example.uniaxial PROPERTIES LABELS "example" TIMEOUT 300
+                     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} ENVIRONMENT "${MCA_TEST_ENV}")
