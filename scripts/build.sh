@@ -7,7 +7,8 @@ set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 dir="$root/build"; opts=(-D CMAKE_BUILD_TYPE=RelWithDebInfo)
 if [ "${1:-}" = "--sanitize" ]; then
-  shift; dir="$root/build-asan"; opts=(-D CMAKE_BUILD_TYPE=Debug -D MCA_SANITIZE=ON)
+  # -O2 -g: sanitizers stay exact, Eigen and the long physics tests stay fast
+  shift; dir="$root/build-asan"; opts=(-D CMAKE_BUILD_TYPE=RelWithDebInfo -D MCA_SANITIZE=ON)
 fi
 cache="${LAMMPS_MCA_CACHE:-$HOME/.cache/lammps-mca}"
 host=$(ls "$cache"/build-plugin-host-*/lmp 2>/dev/null | head -n 1 || true)

@@ -127,6 +127,19 @@ class MCABlock : public MCATest::LammpsTest {
     p_scale = all[6];
   }
 
+  // 2 x 2 x 2 cells, random velocities and spins, energy computes; dt = fraction * 2 pi / w_max
+  // with w_max^2 ~ Z 2 k_eff / m = 12 * 2 * 1052 / 0.524 (k = 1000, chi = 100)
+  void start_small_block(const std::string &coeffs, double fraction)
+  {
+    make_block(2, 2, 2, coeffs);
+    random_spins(0.2);
+    const double dt = fraction * 2.0 * MY_PI / std::sqrt(12 * 2 * 1052.0 / (MY_PI / 6));
+    commands({"velocity all create 0.02 87287 mom yes rot yes dist gaussian",
+              "fix move all nve/sphere", "timestep " + num(dt), "compute ke all ke",
+              "compute erot all erotate/sphere", "compute pe all pe",
+              "thermo_style custom step pe", "run 0 post no"});
+  }
+
   // total energy sampled every `every` steps over nsteps
   std::vector<double> energy_series(int nsteps, int every)
   {
@@ -147,16 +160,10 @@ class MCABlock : public MCATest::LammpsTest {
 
 TEST_F(MCABlock, UndampedBlockConservesEnergyAndMomenta)
 {
-  make_block(2, 2, 2, "k 1000 eps_max 0.3 chi 100 g 200");
+  // dt = 0.005 * 2 pi / w_max keeps the bounded velocity-Verlet fluctuation, (w dt)^2 / 8 ~ 1e-4,
+  // below the drift tolerance
+  start_small_block("k 1000 eps_max 0.3 chi 100 g 200", 0.005);
   ASSERT_GT(lmp->atom->natoms, 30);
-  random_spins(0.2);
-  // w_max^2 ~ Z 2 k_eff / m = 12 * 2 * 1052 / 0.524: dt = 0.005 * 2 pi / w_max keeps the
-  // bounded velocity-Verlet fluctuation, (w dt)^2 / 8 ~ 1e-4, below the drift tolerance
-  const double dt = 0.005 * 2.0 * MY_PI / std::sqrt(12 * 2 * 1052.0 / (MY_PI / 6));
-  commands({"velocity all create 0.02 87287 mom yes rot yes dist gaussian",
-            "fix move all nve/sphere", "timestep " + num(dt), "compute ke all ke",
-            "compute erot all erotate/sphere", "compute pe all pe", "thermo_style custom step pe",
-            "run 0 post no"});
   Eigen::Vector3d p0, l0, p1, l1;
   double ps0, ps1;
   momenta(p0, l0, ps0);
@@ -183,13 +190,7 @@ TEST_F(MCABlock, UndampedBlockConservesEnergyAndMomenta)
 
 TEST_F(MCABlock, DampedBlockNeverGainsEnergy)
 {
-  make_block(2, 2, 2, "k 1000 eps_max 0.3 chi 100 g 200 eta 0.5 eta_n 2.0");
-  random_spins(0.2);
-  const double dt = 0.01 * 2.0 * MY_PI / std::sqrt(12 * 2 * 1052.0 / (MY_PI / 6));
-  commands({"velocity all create 0.02 87287 mom yes rot yes dist gaussian",
-            "fix move all nve/sphere", "timestep " + num(dt), "compute ke all ke",
-            "compute erot all erotate/sphere", "compute pe all pe", "thermo_style custom step pe",
-            "run 0 post no"});
+  start_small_block("k 1000 eps_max 0.3 chi 100 g 200 eta 0.5 eta_n 2.0", 0.01);
   const double e0 = scalar("ke") + scalar("erot") + scalar("pe");
   const auto e = energy_series(20000, 20);
   // the undamped run fluctuates by < 1e-3 e0 at this dt (velocity Verlet, (w dt)^2 / 8)

@@ -1,0 +1,33 @@
+#!/usr/bin/env bash
+# Time per atom-step of pair_style mca vs gran/hooke/history (same binary, same atoms), on 1 and
+# 2 MPI ranks; prints a table for the README (machine: from /proc/cpuinfo).
+#   bench/pair_cost.sh [cells=20 -> 32000 automata] [steps=200]
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+lmp="$root/build/lmp_mca"
+n=${1:-20}; steps=${2:-200}
+mpi=(mpiexec --oversubscribe); [ "$(id -u)" = 0 ] && mpi+=(--allow-run-as-root)
+work=$(mktemp -d); trap 'rm -rf "$work"' EXIT
+cd "$work"
+declare -A t
+for np in 1 2; do
+  for style in mca gran; do
+    out=$("${mpi[@]}" -np $np "$lmp" -in "$root/bench/in.pair_cost" -var n "$n" -var steps "$steps" \
+          -var style $style -log none)
+    loop=$(grep "^Loop time" <<<"$out" | tail -n 1)
+    pair=$(grep "^Pair  " <<<"$out" | tail -n 1 | awk -F'|' '{print $3}')
+    atoms=$(awk '{print $NF}' <<<"$(sed 's/ atoms$//' <<<"$loop")")
+    total=$(awk '{print $4}' <<<"$loop")
+    mem=$(grep "Per MPI rank memory" <<<"$out" | tail -n 1 | awk '{print $(NF-1)}')
+    t[$np,$style]=$total
+    us=$(awk -v T="$total" -v a="$atoms" -v s="$steps" -v p="$np" 'BEGIN{printf "%.3f", T*p/(a*s)*1e6}')
+    rate=$(awk -v T="$total" -v a="$atoms" -v s="$steps" 'BEGIN{printf "%.2f", a*s/T/1e6}')
+    bytes=$(awk -v m="$mem" -v a="$atoms" -v p="$np" 'BEGIN{printf "%.0f", m*1048576*p/a}')
+    printf '%-5s np=%d atoms=%s: loop %.3f s (pair %s s), %s us per atom-step per rank, %s M atom-steps/s, %s B/atom\n' \
+      $style $np "$atoms" "$total" "$pair" "$us" "$rate" "$bytes"
+  done
+done
+awk -v a="${t[1,mca]}" -v b="${t[1,gran]}" 'BEGIN{printf "ratio mca/gran on 1 rank: %.2f\n", a/b}'
+awk -v a="${t[2,mca]}" -v b="${t[2,gran]}" 'BEGIN{printf "ratio mca/gran on 2 ranks: %.2f\n", a/b}'
+awk -v a="${t[1,mca]}" -v b="${t[2,mca]}" 'BEGIN{printf "parallel efficiency of mca on 2 ranks: %.0f %%\n", 100*a/(2*b)}'
+grep -m1 "model name" /proc/cpuinfo | sed 's/.*: /machine: /'
