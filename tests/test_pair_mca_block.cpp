@@ -136,8 +136,8 @@ class MCABlock : public MCATest::LammpsTest {
     const double dt = fraction * 2.0 * MY_PI / std::sqrt(12 * 2 * 1052.0 / (MY_PI / 6));
     commands({"velocity all create 0.02 87287 mom yes rot yes dist gaussian",
               "fix move all nve/sphere", "timestep " + num(dt), "compute ke all ke",
-              "compute erot all erotate/sphere", "compute pe all pe",
-              "thermo_style custom step pe", "run 0 post no"});
+              "compute erot all erotate/sphere", "compute pe all pe", "thermo_style custom step pe",
+              "run 0 post no"});
   }
 
   // total energy sampled every `every` steps over nsteps
