@@ -438,12 +438,19 @@ void PairMCA::compute(int eflag, int vflag)
   const int *ilist = list->ilist, *numneigh = list->numneigh;
   int **firstneigh = list->firstneigh;
 
-  int npairs = 0;
-  for (int ii = 0; ii < inum; ii++) npairs += numneigh[ilist[ii]];
-  if (2 * npairs > maxpairs) {
-    maxpairs = 2 * npairs + 1024;
-    memory->destroy(pair_entry);
-    memory->create(pair_entry, maxpairs, "pair:mca_pair_entry");
+  // entry index of every neighbor pair, looked up when the list is rebuilt and kept until the
+  // next rebuild (atoms neither move between ranks nor get sorted in between); free entries
+  // are dropped only then, so the indices stay valid; new contact entries are written back
+  const bool relink = (neighbor->ago == 0);
+  if (relink) {
+    for (int i = 0; i < nlocal; i++) av->compact(i);
+    int npairs = 0;
+    for (int ii = 0; ii < inum; ii++) npairs += numneigh[ilist[ii]];
+    if (2 * npairs > maxpairs) {
+      maxpairs = 2 * npairs + 1024;
+      memory->destroy(pair_entry);
+      memory->create(pair_entry, maxpairs, "pair:mca_pair_entry");
+    }
   }
   for (int i = 0; i < nlocal; i++) strain_sum[i] = 0.0, nbonded[i] = 0;
 
@@ -454,10 +461,11 @@ void PairMCA::compute(int eflag, int vflag)
     const int *jlist = firstneigh[i];
     for (int jj = 0; jj < numneigh[i]; jj++, p++) {
       const int j = jlist[jj] & NEIGHMASK;
-      const int mi = av->find_bond(i, tag[j]);
-      const int mj = (j < nlocal) ? av->find_bond(j, tag[i]) : -1;
-      pair_entry[2 * p] = mi;
-      pair_entry[2 * p + 1] = mj;
+      if (relink) {
+        pair_entry[2 * p] = av->find_bond(i, tag[j]);
+        pair_entry[2 * p + 1] = (j < nlocal) ? av->find_bond(j, tag[i]) : -1;
+      }
+      const int mi = pair_entry[2 * p], mj = pair_entry[2 * p + 1];
       if (mi < 0 || !(av->state[i][mi] & (AtomVecMCA::BONDED | AtomVecMCA::WAS_BONDED))) continue;
       if (j < nlocal && mj < 0)
         error->one(FLERR, "pair_style mca: bond {}-{} is listed only on atom {}", tag[i], tag[j],
@@ -525,7 +533,8 @@ void PairMCA::compute(int eflag, int vflag)
 
       if (!bonded) {
         if (rsq >= radsum * radsum) {
-          // apart: a contact that ends forgets its history; free entries are compacted below
+          // apart: a contact that ends forgets its history; free entries are dropped at the next
+          // list rebuild
           if (mi >= 0 && (av->state[i][mi] & AtomVecMCA::CONTACT)) {
             av->state[i][mi] &= ~AtomVecMCA::CONTACT;
             av->gamma_x[i][mi] = av->gamma_y[i][mi] = av->gamma_z[i][mi] = 0.0;
@@ -552,6 +561,8 @@ void PairMCA::compute(int eflag, int vflag)
             av->gamma_x[a][m] = av->gamma_y[a][m] = av->gamma_z[a][m] = 0.0;
           }
         }
+        pair_entry[2 * p] = mi;
+        pair_entry[2 * p + 1] = mj;
       }
 
       const Coeffs &c = param[type[i]][type[j]];
@@ -609,8 +620,6 @@ void PairMCA::compute(int eflag, int vflag)
                      -del[2]);
     }
   }
-
-  for (int i = 0; i < nlocal; i++) av->compact(i);
 }
 
 /* ----------------------------------------------------------------------
