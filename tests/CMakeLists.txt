@@ -93,7 +93,7 @@ set(MCA_PLUGIN_HOST_LMP "" CACHE FILEPATH "lmp of a LAMMPS with PKG_PLUGIN, same
 if(MCA_PLUGIN_HOST_LMP AND NOT MCA_SANITIZE)
   foreach(np 1 2)
     add_test(NAME cli.plugin_load.np${np}
-             COMMAND ${CLI}/run_case.sh 0 "^plugin route OK: 4 atoms$" --
+             COMMAND ${CLI}/run_case.sh 0 "^plugin route OK: 4 atoms, 6 bond entries$" --
                      ${MPIEXEC_EXECUTABLE} ${MCA_MPIEXEC_FLAGS} -np ${np} ${MCA_PLUGIN_HOST_LMP}
                      -log none -in plugin_load.in -var plugin $<TARGET_FILE:mca_plugin>
                      -var data data/bonded4.data)
