@@ -8,6 +8,7 @@
 #include "atom_vec_mca.h"
 #include "compute_mca_atom.h"
 #include "force.h"
+#include "fix_lbe_d3q19.h"
 #include "fix_mca_bonds.h"
 #include "input.h"
 #include "lammps.h"
@@ -49,6 +50,8 @@ const MCAStyles::Entry style_table[] = {
      nullptr, nullptr, nullptr, &make_pair<PairMCA>, nullptr},
     {"fix", "mca/bonds", "data-file I/O of the MCA bond lists",
      nullptr, &make_fix<FixMCABonds>, nullptr, nullptr, nullptr},
+    {"fix", "lbe_d3q19", "D3Q19 lattice Boltzmann fluid",
+     nullptr, &make_fix<FixLbeD3Q19>, nullptr, nullptr, nullptr},
     {"compute", "mca/atom", "bonds, damage, volume strain per automaton",
      nullptr, nullptr, nullptr, nullptr, &make_compute<ComputeMCAAtom>},
     {"command", "mca_bonds", "create or break MCA bonds",

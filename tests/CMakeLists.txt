@@ -154,3 +154,35 @@ add_test(NAME example.uniaxial
          COMMAND sh -c "${CMAKE_SOURCE_DIR}/examples/uniaxial/run.sh $<TARGET_FILE:lmp_mca> -log none -screen none && /usr/bin/python3 ${CMAKE_SOURCE_DIR}/examples/uniaxial/plot.py --check-modulus 24.6e6 0.15")
 set_tests_properties(example.uniaxial PROPERTIES LABELS "example" TIMEOUT 300
                      WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} ENVIRONMENT "${MCA_TEST_ENV}")
+
+mca_add_gtest(test_fix_lbe_d3q19 test_fix_lbe_d3q19.cpp)
+set_tests_properties(test_fix_lbe_d3q19.np1 PROPERTIES FIXTURES_SETUP lbe_vortex)
+set_tests_properties(test_fix_lbe_d3q19.np2 test_fix_lbe_d3q19.np4 PROPERTIES
+                     FIXTURES_REQUIRED lbe_vortex)
+
+# fix lbe_d3q19: bad input named in the error
+foreach(np 1 2)
+  foreach(case
+      "box|0 4 0 4 0 8.5|box length 8.5 in z is not an integer number of dx = 1"
+      "args|dx 1.0 rho 1.0 nu -0.1 wall zlo wall zhi|fix lbe_d3q19: nu must be > 0, got -0.1"
+      "args|dx 1.0 rho 1.0 nu 0.1 wall zlo wall zhi swirl 3|unknown keyword 'swirl'"
+      "args|dx 1.0 rho 1.0 nu 0.1 wall xlo wall zlo wall zhi|wall xlo is on a periodic dimension"
+      "args|dx 1.0 rho 1.0 nu 0.1 wall zlo|dimension z is not periodic: name walls zlo and zhi"
+      "args|dx 1.0 rho 1.0 nu 0.1 wall zlo wall zhi velocity 0 0 1|wall zhi may only move tangentially"
+      "args|dx 1.0 rho 1.0 nu 0.1 wall zlo wall zhi collision mrt|collision must be bgk or trt, got mrt"
+      "args|dx 1.0 nu 0.1 wall zlo wall zhi|dx, rho and nu are required"
+      "args|dx 1.0 rho 1.0 nu 0.1 nevery 0 wall zlo wall zhi|nevery must be >= 1, got 0"
+      "dt|0.5|timestep changed since the fix was defined")
+    string(REPLACE "|" ";" parts "${case}")
+    list(GET parts 0 var)
+    list(GET parts 1 value)
+    list(GET parts 2 message)
+    string(MAKE_C_IDENTIFIER "${var}_${value}" tag)
+    mca_add_cli_test(lbe_${tag} ${np} 1 "${E}.*${message}" -in lbe_case.in -var ${var} "${value}")
+  endforeach()
+  mca_add_cli_test(lbe_ok ${np} 0 "^lbe case OK$" -in lbe_case.in)
+endforeach()
+mca_add_cli_test(lbe_tau_warning 1 0 "WARNING: fix lbe_d3q19: tau = 0.5003 is close to 1/2"
+                 -in lbe_case.in -var args "dx 1.0 rho 1.0 nu 0.0001 wall zlo wall zhi")
+mca_add_cli_test(lbe_triclinic 1 1 "${E}fix lbe_d3q19 requires an orthogonal box"
+                 -in lbe_case.in -var shape prism -var box "0 4 0 4 0 8 1 0 0")

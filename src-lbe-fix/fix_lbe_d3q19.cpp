@@ -1,0 +1,503 @@
+/* ----------------------------------------------------------------------
+   lammps-mca: D3Q19 lattice Boltzmann pore fluid (fix lbe_d3q19)
+
+   Split scheme of the source article (DESIGN.md sec. 2), per fluid step:
+     halo exchange (x, then y with x halos, then z: edges arrive),
+     pull streaming with halfway bounce-back at wall faces, then at every node
+     BGK (or TRT) collision towards N^eq(rho, u), u from the streamed populations, and
+     exact-difference forcing dN = N^eq(rho, u + F/rho) - N^eq(rho, u) (Kupershtokh 2004);
+     the reported velocity is the half-step u* = (sum c N + F/2) / rho.
+   Lattice units inside (dx = dt_fluid = 1, density in units of rho0).
+------------------------------------------------------------------------- */
+
+#include "fix_lbe_d3q19.h"
+
+#include "comm.h"
+#include "domain.h"
+#include "error.h"
+#include "lbe_d3q19_lattice.h"
+#include "update.h"
+#include "utils.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+using namespace LAMMPS_NS;
+using namespace FixConst;
+using D3Q19::Q;
+
+namespace {
+const char *face_names[6] = {"xlo", "xhi", "ylo", "yhi", "zlo", "zhi"};
+constexpr double TRT_MAGIC = 3.0 / 16.0;
+constexpr double RESTART_MAGIC = 19.0319;    // tags the fluid block of a restart file
+}    // namespace
+
+/* ---------------------------------------------------------------------- */
+
+FixLbeD3Q19::FixLbeD3Q19(LAMMPS *lmp, int narg, char **arg)
+    : Fix(lmp, narg, arg), dx(0.0), dt_fluid(0.0), tau(0.0), rho0(0.0), nu(0.0), collision_trt(0)
+{
+  if (domain->triclinic) error->all(FLERR, "fix lbe_d3q19 requires an orthogonal box");
+  nevery = 1;
+  body_accel[0] = body_accel[1] = body_accel[2] = 0.0;
+  wall.fill(0);
+  for (auto &u : wall_u) u.fill(0.0);
+
+  int iarg = 3;
+  auto value = [&](int k) {
+    if (iarg + k >= narg)
+      error->all(FLERR, "fix lbe_d3q19: keyword {} needs {} value(s)", arg[iarg], k);
+    return utils::numeric(FLERR, arg[iarg + k], false, lmp);
+  };
+  while (iarg < narg) {
+    const std::string kw = arg[iarg];
+    if (kw == "dx" || kw == "rho" || kw == "nu") {
+      const double v = value(1);
+      if (!(v > 0.0)) error->all(FLERR, "fix lbe_d3q19: {} must be > 0, got {}", kw, arg[iarg + 1]);
+      (kw == "dx" ? dx : kw == "rho" ? rho0 : nu) = v;
+      iarg += 2;
+    } else if (kw == "nevery") {
+      if (iarg + 1 >= narg) error->all(FLERR, "fix lbe_d3q19: keyword nevery needs a value");
+      nevery = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
+      if (nevery < 1) error->all(FLERR, "fix lbe_d3q19: nevery must be >= 1, got {}", nevery);
+      iarg += 2;
+    } else if (kw == "force") {
+      for (int d = 0; d < 3; d++) body_accel[d] = value(d + 1);
+      iarg += 4;
+    } else if (kw == "wall") {
+      if (iarg + 1 >= narg) error->all(FLERR, "fix lbe_d3q19: keyword wall needs a face");
+      int face = -1;
+      for (int k = 0; k < 6; k++)
+        if (strcmp(arg[iarg + 1], face_names[k]) == 0) face = k;
+      if (face < 0)
+        error->all(FLERR, "fix lbe_d3q19: wall face must be xlo xhi ylo yhi zlo or zhi, got {}",
+                   arg[iarg + 1]);
+      if (domain->periodicity[face / 2])
+        error->all(FLERR, "fix lbe_d3q19: wall {} is on a periodic dimension (use boundary f or s)",
+                   face_names[face]);
+      wall[face] = 1;
+      iarg += 2;
+      if (iarg < narg && strcmp(arg[iarg], "velocity") == 0) {
+        for (int d = 0; d < 3; d++) wall_u[face][d] = value(d + 1);
+        if (wall_u[face][face / 2] != 0.0)
+          error->all(FLERR, "fix lbe_d3q19: wall {} may only move tangentially", face_names[face]);
+        iarg += 4;
+      }
+    } else if (kw == "collision") {
+      if (iarg + 1 >= narg) error->all(FLERR, "fix lbe_d3q19: keyword collision needs bgk or trt");
+      if (strcmp(arg[iarg + 1], "bgk") == 0)
+        collision_trt = 0;
+      else if (strcmp(arg[iarg + 1], "trt") == 0)
+        collision_trt = 1;
+      else
+        error->all(FLERR, "fix lbe_d3q19: collision must be bgk or trt, got {}", arg[iarg + 1]);
+      iarg += 2;
+    } else {
+      error->all(FLERR,
+                 "fix lbe_d3q19: unknown keyword '{}' (allowed: dx rho nu nevery force wall "
+                 "collision)",
+                 kw);
+    }
+  }
+  if (dx == 0.0 || rho0 == 0.0 || nu == 0.0)
+    error->all(FLERR, "fix lbe_d3q19: dx, rho and nu are required");
+  for (int d = 0; d < 3; d++)
+    if (!domain->periodicity[d] && !(wall[2 * d] && wall[2 * d + 1]))
+      error->all(FLERR, "fix lbe_d3q19: dimension {} is not periodic: name walls {} and {}",
+                 "xyz"[d], face_names[2 * d], face_names[2 * d + 1]);
+
+  vector_flag = 1;
+  size_vector = 6;
+  global_freq = nevery;
+  extvector = 0;
+  restart_global = 1;
+  std::fill(totals, totals + 6, 0.0);
+
+  // the fluid step is fixed when the fix is defined: populations carry lattice velocities
+  dt_fluid = nevery * update->dt;
+  tau = 0.5 + 3.0 * nu * dt_fluid / (dx * dx);
+  if (tau <= 0.5)
+    error->all(FLERR, "fix lbe_d3q19: tau = 1/2 + 3 nu nevery dt / dx^2 = {} must be > 1/2", tau);
+  setup_lattice();
+  initialize([this](const double *, double &rho, double *u) {
+    rho = rho0;
+    u[0] = u[1] = u[2] = 0.0;
+  });
+}
+
+/* ---------------------------------------------------------------------- */
+
+int FixLbeD3Q19::setmask()
+{
+  return END_OF_STEP;
+}
+
+/* ----------------------------------------------------------------------
+   nodes per dimension; this rank owns the nodes whose centres lie in its sub-domain
+------------------------------------------------------------------------- */
+
+void FixLbeD3Q19::setup_lattice()
+{
+  if (comm->layout == Comm::LAYOUT_TILED)
+    error->all(FLERR, "fix lbe_d3q19 requires comm_style brick (not tiled)");
+  for (int d = 0; d < 3; d++) {
+    const double cells = domain->prd[d] / dx;
+    global_cells[d] = int(std::lround(cells));
+    if (global_cells[d] < 1 || std::fabs(cells - global_cells[d]) > 1e-8 * cells)
+      error->all(FLERR,
+                 "fix lbe_d3q19: box length {} in {} is not an integer number of dx = {} "
+                 "(got {} cells)",
+                 domain->prd[d], "xyz"[d], dx, cells);
+    auto first_node = [&](double bound) {
+      return int(std::ceil((bound - domain->boxlo[d]) / dx - 0.5 - 1e-9));
+    };
+    lo[d] = first_node(domain->sublo[d]);
+    const int hi =
+        (comm->myloc[d] == comm->procgrid[d] - 1) ? global_cells[d] : first_node(domain->subhi[d]);
+    n[d] = hi - lo[d];
+    if (n[d] < 1)
+      error->one(FLERR,
+                 "fix lbe_d3q19: sub-domain of rank {} holds no fluid node in {}; use "
+                 "fewer ranks in that dimension",
+                 comm->me, "xyz"[d]);
+    sublo_seen[d] = domain->sublo[d];
+    subhi_seen[d] = domain->subhi[d];
+  }
+  stride[0] = 1;
+  stride[1] = n[0] + 2;
+  stride[2] = (n[0] + 2) * (n[1] + 2);
+  ncell = stride[2] * (n[2] + 2);
+  f.assign(size_t(Q) * ncell, 0.0);
+  fnew.assign(size_t(Q) * ncell, 0.0);
+  const size_t nodes = size_t(n[0]) * n[1] * n[2];
+  rho_node.assign(nodes, 1.0);
+  u_node.assign(3 * nodes, 0.0);
+  node_force.assign(3 * nodes, 0.0);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixLbeD3Q19::initialize(const std::function<void(const double *, double &, double *)> &field)
+{
+  const double to_lattice = dt_fluid / dx;
+  for (int k = 0; k < n[2]; k++)
+    for (int j = 0; j < n[1]; j++)
+      for (int i = 0; i < n[0]; i++) {
+        const double x[3] = {domain->boxlo[0] + (lo[0] + i + 0.5) * dx,
+                             domain->boxlo[1] + (lo[1] + j + 0.5) * dx,
+                             domain->boxlo[2] + (lo[2] + k + 0.5) * dx};
+        double rho = rho0, u[3] = {0.0, 0.0, 0.0};
+        field(x, rho, u);
+        const double rho_lat = rho / rho0;
+        double u_lat[3];
+        for (int d = 0; d < 3; d++) u_lat[d] = u[d] * to_lattice;
+        const int c = cell(i, j, k);
+        for (int q = 0; q < Q; q++)
+          f[size_t(q) * ncell + c] = D3Q19::equilibrium(q, rho_lat, u_lat);
+        const size_t node = (size_t(k) * n[1] + j) * n[0] + i;
+        rho_node[node] = rho_lat;
+        for (int d = 0; d < 3; d++) u_node[3 * node + d] = u_lat[d];
+      }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixLbeD3Q19::init()
+{
+  if (std::fabs(nevery * update->dt - dt_fluid) > 1e-12 * dt_fluid)
+    error->all(FLERR,
+               "fix lbe_d3q19: timestep changed since the fix was defined (fluid step {} "
+               "!= nevery * dt = {}); define the fix after the timestep command",
+               dt_fluid, nevery * update->dt);
+  for (int d = 0; d < 3; d++)
+    if (domain->sublo[d] != sublo_seen[d] || domain->subhi[d] != subhi_seen[d])
+      error->all(FLERR, "fix lbe_d3q19: the box or its decomposition changed (fix balance, "
+                        "change_box, processors); not supported");
+  if (comm->layout == Comm::LAYOUT_TILED)
+    error->all(FLERR, "fix lbe_d3q19 requires comm_style brick (not tiled)");
+  if (comm->me == 0) {
+    utils::logmesg(lmp,
+                   "fix lbe_d3q19: {} x {} x {} nodes, dx = {}, fluid step = {}, tau = {:.6g} "
+                   "({})\n",
+                   global_cells[0], global_cells[1], global_cells[2], dx, dt_fluid, tau,
+                   collision_trt ? "TRT, Lambda = 3/16" : "BGK");
+    if (tau < 0.51)
+      error->warning(FLERR, "fix lbe_d3q19: tau = {:.6g} is close to 1/2: expect instability", tau);
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixLbeD3Q19::setup(int /*vflag*/)
+{
+  update_totals();
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixLbeD3Q19::end_of_step()
+{
+  step();
+}
+
+void FixLbeD3Q19::step()
+{
+  exchange_halo();
+  stream_collide();
+  std::swap(f, fnew);
+  update_totals();
+  if (totals[5] > 0.1 * std::sqrt(3.0) && comm->me == 0)
+    error->warning(FLERR, "fix lbe_d3q19: lattice Mach number {:.3g} (u dt/dx = {:.3g} > 0.1)",
+                   totals[5], totals[5] / std::sqrt(3.0));
+}
+
+/* ----------------------------------------------------------------------
+   fill the one-node halo from the neighbouring ranks (or this rank, if periodic and alone in a
+   dimension): x planes first, then y planes including the x halo, then z planes including
+   both, so that edge and corner populations arrive
+------------------------------------------------------------------------- */
+
+void FixLbeD3Q19::exchange_halo()
+{
+  std::vector<double> send, recv;
+  for (int d = 0; d < 3; d++) {
+    int range_lo[3], range_hi[3];    // ranges of the other two dimensions, halos included below d
+    for (int e = 0; e < 3; e++) {
+      range_lo[e] = (e < d) ? -1 : 0;
+      range_hi[e] = (e < d) ? n[e] : n[e] - 1;
+    }
+    const bool at_lo = comm->myloc[d] == 0, at_hi = comm->myloc[d] == comm->procgrid[d] - 1;
+    const bool periodic = domain->periodicity[d];
+    for (int dir = 0; dir < 2; dir++) {
+      // dir 0: send my last plane up, receive into my lower halo; dir 1: the opposite
+      const int send_plane = dir == 0 ? n[d] - 1 : 0, recv_plane = dir == 0 ? -1 : n[d];
+      const int to = (dir == 0 ? (at_hi && !periodic) : (at_lo && !periodic))
+                         ? MPI_PROC_NULL
+                         : comm->procneigh[d][dir == 0 ? 1 : 0];
+      const int from = (dir == 0 ? (at_lo && !periodic) : (at_hi && !periodic))
+                           ? MPI_PROC_NULL
+                           : comm->procneigh[d][dir == 0 ? 0 : 1];
+      auto for_plane = [&](int plane, const std::function<void(int)> &visit) {
+        int idx[3];
+        const int e1 = (d + 1) % 3, e2 = (d + 2) % 3;
+        idx[d] = plane;
+        for (idx[e2] = range_lo[e2]; idx[e2] <= range_hi[e2]; idx[e2]++)
+          for (idx[e1] = range_lo[e1]; idx[e1] <= range_hi[e1]; idx[e1]++)
+            visit(cell(idx[0], idx[1], idx[2]));
+      };
+      send.clear();
+      for_plane(send_plane, [&](int c) {
+        for (int q = 0; q < Q; q++) send.push_back(f[size_t(q) * ncell + c]);
+      });
+      recv.assign(send.size(), 0.0);
+      MPI_Sendrecv(send.data(), int(send.size()), MPI_DOUBLE, to, 0, recv.data(), int(recv.size()),
+                   MPI_DOUBLE, from, 0, world, MPI_STATUS_IGNORE);
+      if (from == MPI_PROC_NULL) continue;
+      size_t m = 0;
+      for_plane(recv_plane, [&](int c) {
+        for (int q = 0; q < Q; q++) f[size_t(q) * ncell + c] = recv[m++];
+      });
+    }
+  }
+}
+
+/* ----------------------------------------------------------------------
+   pull streaming, halfway bounce-back at wall faces (moving walls: Ladd's momentum term
+   2 w_q rho0 c_q.u_w / c_s^2), collision with EDM forcing; fnew receives the result
+------------------------------------------------------------------------- */
+
+void FixLbeD3Q19::stream_collide()
+{
+  const D3Q19::Relaxation relax = collision_trt ? D3Q19::trt(tau, TRT_MAGIC) : D3Q19::bgk(tau);
+  const double accel_lat[3] = {body_accel[0] * dt_fluid * dt_fluid / dx,
+                               body_accel[1] * dt_fluid * dt_fluid / dx,
+                               body_accel[2] * dt_fluid * dt_fluid / dx};
+  const double force_to_lattice = dt_fluid * dt_fluid / (rho0 * dx);
+  const double velocity_to_lattice = dt_fluid / dx;
+  int offset[Q];
+  for (int q = 0; q < Q; q++)
+    offset[q] =
+        D3Q19::c[q][0] * stride[0] + D3Q19::c[q][1] * stride[1] + D3Q19::c[q][2] * stride[2];
+
+  for (int k = 0; k < n[2]; k++)
+    for (int j = 0; j < n[1]; j++)
+      for (int i = 0; i < n[0]; i++) {
+        const int c = cell(i, j, k);
+        const int g[3] = {lo[0] + i, lo[1] + j, lo[2] + k};
+        double fin[Q];
+        for (int q = 0; q < Q; q++) {
+          // which wall face, if any, lies between this node and its upstream neighbour
+          int face = -1;
+          for (int d = 0; d < 3 && face < 0; d++) {
+            const int src = g[d] - D3Q19::c[q][d];
+            if (src < 0 && wall[2 * d]) face = 2 * d;
+            if (src >= global_cells[d] && wall[2 * d + 1]) face = 2 * d + 1;
+          }
+          if (face < 0) {
+            fin[q] = f[size_t(q) * ncell + c - offset[q]];
+          } else {
+            const int o = D3Q19::opposite(q);
+            double cu = 0.0;
+            for (int d = 0; d < 3; d++)
+              cu += D3Q19::c[q][d] * wall_u[face][d] * velocity_to_lattice;
+            fin[q] = f[size_t(o) * ncell + c] + 2.0 * D3Q19::w[q] * cu / D3Q19::CS2;
+          }
+        }
+        double rho, mom[3];
+        D3Q19::moments(fin, rho, mom);
+        const size_t node = (size_t(k) * n[1] + j) * n[0] + i;
+        double force[3], u[3], du[3];
+        for (int d = 0; d < 3; d++) {
+          force[d] = rho * accel_lat[d] + node_force[3 * node + d] * force_to_lattice;
+          u[d] = mom[d] / rho;
+          du[d] = force[d] / rho;
+        }
+        D3Q19::collide(fin, rho, u, du, relax);
+        for (int q = 0; q < Q; q++) fnew[size_t(q) * ncell + c] = fin[q];
+        rho_node[node] = rho;
+        for (int d = 0; d < 3; d++) u_node[3 * node + d] = (mom[d] + 0.5 * force[d]) / rho;
+      }
+}
+
+/* ----------------------------------------------------------------------
+   global vector: mass, momentum (x y z), kinetic energy, largest lattice Mach number
+------------------------------------------------------------------------- */
+
+void FixLbeD3Q19::update_totals()
+{
+  double local[5] = {0.0, 0.0, 0.0, 0.0, 0.0}, umax = 0.0;
+  const size_t nodes = rho_node.size();
+  for (size_t node = 0; node < nodes; node++) {
+    const double rho = rho_node[node];
+    const double *u = &u_node[3 * node];
+    const double uu = u[0] * u[0] + u[1] * u[1] + u[2] * u[2];
+    local[0] += rho;
+    for (int d = 0; d < 3; d++) local[1 + d] += rho * u[d];
+    local[4] += 0.5 * rho * uu;
+    umax = std::max(umax, uu);
+  }
+  double global[5];
+  MPI_Allreduce(local, global, 5, MPI_DOUBLE, MPI_SUM, world);
+  MPI_Allreduce(&umax, &totals[5], 1, MPI_DOUBLE, MPI_MAX, world);
+  const double cell_mass = rho0 * dx * dx * dx, speed = dx / dt_fluid;
+  totals[0] = global[0] * cell_mass;
+  for (int d = 0; d < 3; d++) totals[1 + d] = global[1 + d] * cell_mass * speed;
+  totals[4] = global[4] * cell_mass * speed * speed;
+  totals[5] = std::sqrt(3.0 * totals[5]);
+}
+
+double FixLbeD3Q19::compute_vector(int i)
+{
+  return totals[i];
+}
+
+/* ---------------------------------------------------------------------- */
+
+double FixLbeD3Q19::density(int i, int j, int k) const
+{
+  return rho_node[(size_t(k) * n[1] + j) * n[0] + i] * rho0;
+}
+
+std::array<double, 3> FixLbeD3Q19::velocity(int i, int j, int k) const
+{
+  const double *u = &u_node[3 * ((size_t(k) * n[1] + j) * n[0] + i)];
+  const double s = dx / dt_fluid;
+  return {u[0] * s, u[1] * s, u[2] * s};
+}
+
+/* ----------------------------------------------------------------------
+   restart: all populations (and the output fields) gathered on rank 0, global node order
+------------------------------------------------------------------------- */
+
+void FixLbeD3Q19::gather_global(std::vector<double> &global)
+{
+  constexpr int PER_NODE = Q + 4;    // populations, rho, u*
+  std::vector<double> mine;
+  mine.reserve(size_t(PER_NODE) * rho_node.size());
+  for (int k = 0; k < n[2]; k++)
+    for (int j = 0; j < n[1]; j++)
+      for (int i = 0; i < n[0]; i++) {
+        const int c = cell(i, j, k);
+        const size_t node = (size_t(k) * n[1] + j) * n[0] + i;
+        for (int q = 0; q < Q; q++) mine.push_back(f[size_t(q) * ncell + c]);
+        mine.push_back(rho_node[node]);
+        for (int d = 0; d < 3; d++) mine.push_back(u_node[3 * node + d]);
+      }
+  int block[6] = {lo[0], lo[1], lo[2], n[0], n[1], n[2]};
+  std::vector<int> blocks(6 * comm->nprocs), counts(comm->nprocs), displs(comm->nprocs);
+  MPI_Gather(block, 6, MPI_INT, blocks.data(), 6, MPI_INT, 0, world);
+  int count = int(mine.size());
+  MPI_Gather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, world);
+  std::vector<double> all;
+  if (comm->me == 0) {
+    for (int p = 0, off = 0; p < comm->nprocs; p++) displs[p] = off, off += counts[p];
+    all.resize(displs.back() + counts.back());
+  }
+  MPI_Gatherv(mine.data(), count, MPI_DOUBLE, all.data(), counts.data(), displs.data(), MPI_DOUBLE,
+              0, world);
+  if (comm->me != 0) return;
+  global.assign(size_t(PER_NODE) * global_cells[0] * global_cells[1] * global_cells[2], 0.0);
+  for (int p = 0; p < comm->nprocs; p++) {
+    const int *b = &blocks[6 * p];
+    size_t m = displs[p];
+    for (int k = 0; k < b[5]; k++)
+      for (int j = 0; j < b[4]; j++)
+        for (int i = 0; i < b[3]; i++) {
+          const size_t gnode =
+              (size_t(b[2] + k) * global_cells[1] + b[1] + j) * global_cells[0] + b[0] + i;
+          std::copy(&all[m], &all[m] + PER_NODE, &global[PER_NODE * gnode]);
+          m += PER_NODE;
+        }
+  }
+}
+
+void FixLbeD3Q19::write_restart(FILE *fp)
+{
+  std::vector<double> global;
+  gather_global(global);
+  if (comm->me != 0) return;
+  const double header[5] = {RESTART_MAGIC, double(global_cells[0]), double(global_cells[1]),
+                            double(global_cells[2]), double(collision_trt)};
+  const size_t n_values = 5 + global.size();
+  if (n_values * sizeof(double) > size_t(MAXSMALLINT))
+    error->one(FLERR, "fix lbe_d3q19: fluid too large for a restart file ({} values)", n_values);
+  int size = int(n_values * sizeof(double));
+  fwrite(&size, sizeof(int), 1, fp);
+  fwrite(header, sizeof(double), 5, fp);
+  fwrite(global.data(), sizeof(double), global.size(), fp);
+}
+
+void FixLbeD3Q19::restart(char *buf)
+{
+  constexpr int PER_NODE = Q + 4;
+  const auto *values = reinterpret_cast<const double *>(buf);
+  if (values[0] != RESTART_MAGIC)
+    error->all(FLERR, "fix lbe_d3q19: restart file does not hold lbe_d3q19 fluid data");
+  for (int d = 0; d < 3; d++)
+    if (int(values[1 + d]) != global_cells[d])
+      error->all(FLERR, "fix lbe_d3q19: restart file has {} x {} x {} nodes, this fix {} x {} x {}",
+                 int(values[1]), int(values[2]), int(values[3]), global_cells[0], global_cells[1],
+                 global_cells[2]);
+  const double *global = values + 5;
+  for (int k = 0; k < n[2]; k++)
+    for (int j = 0; j < n[1]; j++)
+      for (int i = 0; i < n[0]; i++) {
+        const size_t gnode =
+            (size_t(lo[2] + k) * global_cells[1] + lo[1] + j) * global_cells[0] + lo[0] + i;
+        const double *v = global + PER_NODE * gnode;
+        const int c = cell(i, j, k);
+        const size_t node = (size_t(k) * n[1] + j) * n[0] + i;
+        for (int q = 0; q < Q; q++) f[size_t(q) * ncell + c] = v[q];
+        rho_node[node] = v[Q];
+        for (int d = 0; d < 3; d++) u_node[3 * node + d] = v[Q + 1 + d];
+      }
+}
+
+/* ---------------------------------------------------------------------- */
+
+double FixLbeD3Q19::memory_usage()
+{
+  return double(f.size() + fnew.size() + rho_node.size() + u_node.size() + node_force.size()) *
+         sizeof(double);
+}
