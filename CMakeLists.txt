@@ -156,3 +156,7 @@ if(MCA_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+
+# benchmarks (bench/): not tests; run bench/lbe_mlups.sh and bench/pair_cost.sh
+add_executable(lbe_bench bench/lbe_bench.cpp)
+target_link_libraries(lbe_bench PRIVATE lammps_mca mca_warnings)

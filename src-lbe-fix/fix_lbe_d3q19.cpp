@@ -326,10 +326,14 @@ void FixLbeD3Q19::stream_collide()
         const int c = cell(i, j, k);
         const int g[3] = {lo[0] + i, lo[1] + j, lo[2] + k};
         double fin[Q];
+        bool next_to_wall = false;
+        for (int d = 0; d < 3; d++)
+          next_to_wall = next_to_wall || (wall[2 * d] && g[d] == 0) ||
+                         (wall[2 * d + 1] && g[d] == global_cells[d] - 1);
         for (int q = 0; q < Q; q++) {
           // which wall face, if any, lies between this node and its upstream neighbour
           int face = -1;
-          for (int d = 0; d < 3 && face < 0; d++) {
+          for (int d = 0; d < 3 && face < 0 && next_to_wall; d++) {
             const int src = g[d] - D3Q19::c[q][d];
             if (src < 0 && wall[2 * d]) face = 2 * d;
             if (src >= global_cells[d] && wall[2 * d + 1]) face = 2 * d + 1;

@@ -93,20 +93,20 @@ inline Relaxation trt(double tau, double lambda)
 // dN_q = N_q^eq(rho, u + du) - N_q^eq(rho, u), du = F / rho (Kupershtokh); f in place
 inline void collide(double *f, double rho, const double *u, const double *du, Relaxation r)
 {
-  double feq[Q], fshift[Q];
+  double feq[Q], dedm[Q];
   const double ushift[3] = {u[0] + du[0], u[1] + du[1], u[2] + du[2]};
   for (int q = 0; q < Q; q++) {
     feq[q] = equilibrium(q, rho, u);
-    fshift[q] = equilibrium(q, rho, ushift);
+    dedm[q] = equilibrium(q, rho, ushift) - feq[q];
   }
-  double out[Q];
-  for (int q = 0; q < Q; q++) {
-    const int o = opposite(q);
-    const double sym = 0.5 * (f[q] + f[o]), anti = 0.5 * (f[q] - f[o]);
-    const double sym_eq = 0.5 * (feq[q] + feq[o]), anti_eq = 0.5 * (feq[q] - feq[o]);
-    out[q] = f[q] - r.plus * (sym - sym_eq) - r.minus * (anti - anti_eq) + (fshift[q] - feq[q]);
+  // rest population, then each pair (q, q + 1) of opposite directions together
+  f[0] += -r.plus * (f[0] - feq[0]) + dedm[0];
+  for (int q = 1; q < Q; q += 2) {
+    const double sym = 0.5 * (f[q] + f[q + 1] - feq[q] - feq[q + 1]);
+    const double anti = 0.5 * (f[q] - f[q + 1] - feq[q] + feq[q + 1]);
+    f[q] += -r.plus * sym - r.minus * anti + dedm[q];
+    f[q + 1] += -r.plus * sym + r.minus * anti + dedm[q + 1];
   }
-  for (int q = 0; q < Q; q++) f[q] = out[q];
 }
 
 }    // namespace D3Q19
