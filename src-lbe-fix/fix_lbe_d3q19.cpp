@@ -84,6 +84,12 @@ FixLbeD3Q19::FixLbeD3Q19(LAMMPS *lmp, int narg, char **arg)
           error->all(FLERR, "fix lbe_d3q19: wall {} may only move tangentially", face_names[face]);
         iarg += 4;
       }
+    } else if (kw == "vtk") {
+      if (iarg + 2 >= narg) error->all(FLERR, "fix lbe_d3q19: keyword vtk needs N and PREFIX");
+      vtk_every = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
+      if (vtk_every < 1) error->all(FLERR, "fix lbe_d3q19: vtk N must be >= 1, got {}", vtk_every);
+      vtk_prefix = arg[iarg + 2];
+      iarg += 3;
     } else if (kw == "collision") {
       if (iarg + 1 >= narg) error->all(FLERR, "fix lbe_d3q19: keyword collision needs bgk or trt");
       if (strcmp(arg[iarg + 1], "bgk") == 0)
@@ -96,7 +102,7 @@ FixLbeD3Q19::FixLbeD3Q19(LAMMPS *lmp, int narg, char **arg)
     } else {
       error->all(FLERR,
                  "fix lbe_d3q19: unknown keyword '{}' (allowed: dx rho nu nevery force wall "
-                 "collision)",
+                 "collision vtk)",
                  kw);
     }
   }
@@ -247,6 +253,8 @@ void FixLbeD3Q19::step()
   stream_collide();
   std::swap(f, fnew);
   update_totals();
+  fluid_steps++;
+  if (vtk_every && fluid_steps % vtk_every == 0) write_vtk();
   if (totals[5] > 0.1 * std::sqrt(3.0) && comm->me == 0)
     error->warning(FLERR, "fix lbe_d3q19: lattice Mach number {:.3g} (u dt/dx = {:.3g} > 0.1)",
                    totals[5], totals[5] / std::sqrt(3.0));
@@ -504,4 +512,59 @@ double FixLbeD3Q19::memory_usage()
 {
   return double(f.size() + fnew.size() + rho_node.size() + u_node.size() + node_force.size()) *
          sizeof(double);
+}
+
+/* ----------------------------------------------------------------------
+   VTK XML image data: one piece per rank (PREFIX.STEP.RANK.vti) and the parallel header
+   PREFIX.STEP.pvti, cell data density and velocity u* in physical units
+------------------------------------------------------------------------- */
+
+void FixLbeD3Q19::write_vtk()
+{
+  const std::string base = vtk_prefix + "." + std::to_string(update->ntimestep);
+  auto extent = [&](const int *first, const int *count) {
+    return fmt::format("{} {} {} {} {} {}", first[0], first[0] + count[0], first[1],
+                       first[1] + count[1], first[2], first[2] + count[2]);
+  };
+  const int zero[3] = {0, 0, 0};
+  const std::string whole = extent(zero, global_cells);
+  const std::string geometry =
+      fmt::format("Origin=\"{} {} {}\" Spacing=\"{} {} {}\"", domain->boxlo[0], domain->boxlo[1],
+                  domain->boxlo[2], dx, dx, dx);
+  const std::string piece_file = base + "." + std::to_string(comm->me) + ".vti";
+  FILE *fp = fopen(piece_file.c_str(), "w");
+  if (!fp) error->one(FLERR, "fix lbe_d3q19: cannot write VTK file {}", piece_file);
+  fprintf(fp, "<?xml version=\"1.0\"?>\n<VTKFile type=\"ImageData\" version=\"0.1\">\n");
+  fprintf(fp, "<ImageData WholeExtent=\"%s\" %s>\n<Piece Extent=\"%s\">\n<CellData>\n",
+          whole.c_str(), geometry.c_str(), extent(lo, n).c_str());
+  fprintf(fp, "<DataArray type=\"Float64\" Name=\"density\" format=\"ascii\">\n");
+  for (size_t node = 0; node < rho_node.size(); node++)
+    fprintf(fp, "%.10g\n", rho_node[node] * rho0);
+  fprintf(fp, "</DataArray>\n<DataArray type=\"Float64\" Name=\"velocity\" "
+              "NumberOfComponents=\"3\" format=\"ascii\">\n");
+  const double speed = dx / dt_fluid;
+  for (size_t node = 0; node < rho_node.size(); node++)
+    fprintf(fp, "%.10g %.10g %.10g\n", u_node[3 * node] * speed, u_node[3 * node + 1] * speed,
+            u_node[3 * node + 2] * speed);
+  fprintf(fp, "</DataArray>\n</CellData>\n</Piece>\n</ImageData>\n</VTKFile>\n");
+  fclose(fp);
+
+  int block[6] = {lo[0], lo[1], lo[2], n[0], n[1], n[2]};
+  std::vector<int> blocks(6 * comm->nprocs);
+  MPI_Gather(block, 6, MPI_INT, blocks.data(), 6, MPI_INT, 0, world);
+  if (comm->me != 0) return;
+  const std::string header = base + ".pvti";
+  fp = fopen(header.c_str(), "w");
+  if (!fp) error->one(FLERR, "fix lbe_d3q19: cannot write VTK file {}", header);
+  fprintf(fp, "<?xml version=\"1.0\"?>\n<VTKFile type=\"PImageData\" version=\"0.1\">\n");
+  fprintf(fp, "<PImageData WholeExtent=\"%s\" GhostLevel=\"0\" %s>\n<PCellData>\n", whole.c_str(),
+          geometry.c_str());
+  fprintf(fp, "<PDataArray type=\"Float64\" Name=\"density\"/>\n<PDataArray type=\"Float64\" "
+              "Name=\"velocity\" NumberOfComponents=\"3\"/>\n</PCellData>\n");
+  const std::string stem = base.substr(base.find_last_of('/') + 1);
+  for (int p = 0; p < comm->nprocs; p++)
+    fprintf(fp, "<Piece Extent=\"%s\" Source=\"%s.%d.vti\"/>\n",
+            extent(&blocks[6 * p], &blocks[6 * p + 3]).c_str(), stem.c_str(), p);
+  fprintf(fp, "</PImageData>\n</VTKFile>\n");
+  fclose(fp);
 }

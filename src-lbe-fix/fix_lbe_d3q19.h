@@ -55,6 +55,9 @@ class FixLbeD3Q19 : public Fix {
 
  private:
   double rho0, nu, body_accel[3];
+  int vtk_every;    // write VTK every this many fluid steps (0: never)
+  std::string vtk_prefix;
+  bigint fluid_steps;
   int collision_trt;
   std::array<int, 6> wall;                        // 1 if face (xlo, xhi, ylo, ...) is a wall
   std::array<std::array<double, 3>, 6> wall_u;    // wall velocities (physical)
@@ -70,6 +73,7 @@ class FixLbeD3Q19 : public Fix {
   void stream_collide();
   void update_totals();
   void gather_global(std::vector<double> &global);
+  void write_vtk();
 };
 
 }    // namespace LAMMPS_NS

@@ -7,10 +7,12 @@ execute_process(COMMAND id -u OUTPUT_VARIABLE _uid OUTPUT_STRIP_TRAILING_WHITESP
 if(_uid STREQUAL "0")
   list(APPEND MCA_MPIEXEC_FLAGS --allow-run-as-root)
 endif()
+# ranks oversubscribe the cores here: let waiting ranks yield instead of spinning
+set(MCA_TEST_ENV "OMPI_MCA_mpi_yield_when_idle=1")
 if(MCA_SANITIZE)
   # Open MPI and LAMMPS keep allocations until exit; leaks are not what we check here
-  set(MCA_TEST_ENV "ASAN_OPTIONS=detect_leaks=0:abort_on_error=0"
-                   "UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1")
+  list(APPEND MCA_TEST_ENV "ASAN_OPTIONS=detect_leaks=0:abort_on_error=0"
+                           "UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1")
 endif()
 
 # mca_add_gtest(NAME source... ) : binary NAME, run on 1, 2 and 4 ranks
@@ -186,3 +188,18 @@ mca_add_cli_test(lbe_tau_warning 1 0 "WARNING: fix lbe_d3q19: tau = 0.5003 is cl
                  -in lbe_case.in -var args "dx 1.0 rho 1.0 nu 0.0001 wall zlo wall zhi")
 mca_add_cli_test(lbe_triclinic 1 1 "${E}fix lbe_d3q19 requires an orthogonal box"
                  -in lbe_case.in -var shape prism -var box "0 4 0 4 0 8 1 0 0")
+# VTK output read back with the standard library: pieces tile the box, Poiseuille profile
+string(JOIN " " MCA_MPIEXEC_FLAGS_STRING ${MCA_MPIEXEC_FLAGS})
+foreach(np 1 2 4)
+  add_test(NAME cli.lbe_vtk.np${np}
+           COMMAND sh -c "${MPIEXEC_EXECUTABLE} ${MCA_MPIEXEC_FLAGS_STRING} -np ${np} $<TARGET_FILE:lmp_mca> -log none -screen none -in ${CLI}/lbe_case.in -var nrun 400 -var args 'dx 1.0 rho 1.0 nu 0.1 force 1e-6 0 0 wall zlo wall zhi vtk 400 vtk_np${np}' && /usr/bin/python3 ${CLI}/check_vtk.py vtk_np${np}.400.pvti 1.0")
+  set_tests_properties(cli.lbe_vtk.np${np} PROPERTIES PROCESSORS ${np} TIMEOUT 60 LABELS "cli;np${np}"
+                       WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} PASS_REGULAR_EXPRESSION "^VTK OK"
+                       ENVIRONMENT "${MCA_TEST_ENV}")
+endforeach()
+
+# the channel example: TRT nodes on the Poiseuille parabola to round-off at steady state
+add_test(NAME example.channel
+         COMMAND sh -c "MCA_PLOT_ARGS='--check 1e-10' ${CMAKE_SOURCE_DIR}/examples/channel/run.sh $<TARGET_FILE:lmp_mca> -log none -screen none")
+set_tests_properties(example.channel PROPERTIES LABELS "example" TIMEOUT 300
+                     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} ENVIRONMENT "${MCA_TEST_ENV}")

@@ -109,6 +109,9 @@ class FixLbe : public MCATest::LammpsTest {
 
 TEST_F(FixLbe, PoiseuilleMeanVelocityAndSecondOrderConvergence)
 {
+  // physics against the analytic solution: once, on one rank (decomposition independence is
+  // FixLbeDecomposition's subject; thousands of tiny halo exchanges crawl when oversubscribed)
+  if (nprocs > 1) GTEST_SKIP() << "serial physics test";
   const double nu = 1.0 / 6.0, g = 1e-6;    // tau = 1/2 + 3 nu = 1
   std::vector<double> errors;
   for (int N : {8, 16, 32}) {
@@ -156,6 +159,9 @@ TEST_F(FixLbe, PoiseuilleMeanVelocityAndSecondOrderConvergence)
 
 TEST_F(FixLbe, CouetteProfileIsExactForAnyTau)
 {
+  // physics against the analytic solution: once, on one rank (decomposition independence is
+  // FixLbeDecomposition's subject; thousands of tiny halo exchanges crawl when oversubscribed)
+  if (nprocs > 1) GTEST_SKIP() << "serial physics test";
   const int N = 8;
   const double U = 0.01;
   for (double nu : {0.05, 0.3}) {
@@ -175,6 +181,9 @@ TEST_F(FixLbe, CouetteProfileIsExactForAnyTau)
 
 TEST_F(FixLbe, TaylorGreenDecayConfirmsViscosity)
 {
+  // physics against the analytic solution: once, on one rank (decomposition independence is
+  // FixLbeDecomposition's subject; thousands of tiny halo exchanges crawl when oversubscribed)
+  if (nprocs > 1) GTEST_SKIP() << "serial physics test";
   const int N = 32;
   const double nu = 0.1, U = 0.01, k = 2.0 * PI / N;
   make_box(N, N, 2, "p p p", "nu " + num(nu));
