@@ -113,9 +113,22 @@ set_tests_properties(test_pair_mca_block.np1 PROPERTIES FIXTURES_SETUP mca_pulle
 set_tests_properties(test_pair_mca_block.np2 test_pair_mca_block.np4 PROPERTIES
                      FIXTURES_REQUIRED mca_pulled_bar)
 
+# mca_add_cli_cases(PREFIX NP INPUT "VAR|VALUE|MESSAGE" ...): INPUT run with -var VAR VALUE must
+# fail with an error containing MESSAGE
+function(mca_add_cli_cases prefix np input)
+  foreach(case ${ARGN})
+    string(REPLACE "|" ";" parts "${case}")
+    list(GET parts 0 var)
+    list(GET parts 1 value)
+    list(GET parts 2 message)
+    string(MAKE_C_IDENTIFIER "${var}_${value}" tag)
+    mca_add_cli_test(${prefix}_${tag} ${np} 1 "${E}.*${message}" -in ${input} -var ${var} "${value}")
+  endforeach()
+endfunction()
+
 # pair_style mca / pair_coeff / material files / mca_bonds: bad input named in the error
 foreach(np 1 2)
-  foreach(case
+  set(cases
       "coeff|1 1 eps_max 0.1 chi 5|pair_coeff mca: missing required keyword k"
       "coeff|1 1 k -1 eps_max 0.1|pair_coeff mca: k must be > 0, got -1"
       "coeff|1 1 k 10 eps_max 0|pair_coeff mca: eps_max must be > 0, got 0"
@@ -138,13 +151,7 @@ foreach(np 1 2)
       "bonds|create all all tol 0.01 r0 middle|mca_bonds create: r0 must be current or contact, got middle"
       "bonds|explode all all|mca_bonds: unknown mode 'explode' [(]allowed: create break[)]"
       "bonds|create all nogroup tol 0.01|mca_bonds: group nogroup does not exist")
-    string(REPLACE "|" ";" parts "${case}")
-    list(GET parts 0 var)
-    list(GET parts 1 value)
-    list(GET parts 2 message)
-    string(MAKE_C_IDENTIFIER "${var}_${value}" tag)
-    mca_add_cli_test(pair_${tag} ${np} 1 "${E}.*${message}" -in pair_case.in -var ${var} "${value}")
-  endforeach()
+  mca_add_cli_cases(pair ${np} pair_case.in ${cases})
   mca_add_cli_test(pair_material_file ${np} 0 "^case OK$" -in pair_case.in
                    -var coeff "* * file ../../potentials/soil.mca loam" -var bonds "create all all tol 0.0002")
 endforeach()
@@ -164,7 +171,7 @@ set_tests_properties(test_fix_lbe_d3q19.np2 test_fix_lbe_d3q19.np4 PROPERTIES
 
 # fix lbe_d3q19: bad input named in the error
 foreach(np 1 2)
-  foreach(case
+  set(cases
       "box|0 4 0 4 0 8.5|box length 8.5 in z is not an integer number of dx = 1"
       "args|dx 1.0 rho 1.0 nu -0.1 wall zlo wall zhi|fix lbe_d3q19: nu must be > 0, got -0.1"
       "args|dx 1.0 rho 1.0 nu 0.1 wall zlo wall zhi swirl 3|unknown keyword 'swirl'"
@@ -175,13 +182,7 @@ foreach(np 1 2)
       "args|dx 1.0 nu 0.1 wall zlo wall zhi|dx, rho and nu are required"
       "args|dx 1.0 rho 1.0 nu 0.1 nevery 0 wall zlo wall zhi|nevery must be >= 1, got 0"
       "dt|0.5|timestep changed since the fix was defined")
-    string(REPLACE "|" ";" parts "${case}")
-    list(GET parts 0 var)
-    list(GET parts 1 value)
-    list(GET parts 2 message)
-    string(MAKE_C_IDENTIFIER "${var}_${value}" tag)
-    mca_add_cli_test(lbe_${tag} ${np} 1 "${E}.*${message}" -in lbe_case.in -var ${var} "${value}")
-  endforeach()
+  mca_add_cli_cases(lbe ${np} lbe_case.in ${cases})
   mca_add_cli_test(lbe_ok ${np} 0 "^lbe case OK$" -in lbe_case.in)
 endforeach()
 mca_add_cli_test(lbe_tau_warning 1 0 "WARNING: fix lbe_d3q19: tau = 0.5003 is close to 1/2"
