@@ -55,9 +55,9 @@ class FixLbeD3Q19 : public Fix {
 
  private:
   double rho0, nu, body_accel[3];
-  int vtk_every;    // write VTK every this many fluid steps (0: never)
+  int vtk_every = 0;    // write VTK every this many fluid steps (0: never)
   std::string vtk_prefix;
-  bigint fluid_steps;
+  bigint fluid_steps = 0;    // fluid steps done by this fix instance
   int collision_trt;
   std::array<int, 6> wall;                        // 1 if face (xlo, xhi, ylo, ...) is a wall
   std::array<std::array<double, 3>, 6> wall_u;    // wall velocities (physical)
