@@ -480,7 +480,7 @@ void PairMCA::compute(int eflag, int vflag)
         // tension past r_max breaks the bond for good (unless rebond yes)
         si &= ~(AtomVecMCA::BONDED | AtomVecMCA::CONTACT);
         if (mj >= 0) av->state[j][mj] &= ~(AtomVecMCA::BONDED | AtomVecMCA::CONTACT);
-        nbreaks++;
+        if (j < nlocal || tag[i] < tag[j]) nbreaks++;    // a boundary pair is seen on two ranks
       } else if (!was_bonded && rebond && r <= r0) {
         // rebond yes: a broken bond pressed back to its undeformed length re-forms
         si = (si | AtomVecMCA::BONDED) & ~AtomVecMCA::CONTACT;

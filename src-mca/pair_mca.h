@@ -46,7 +46,7 @@ class PairMCA : public Pair {
   double *strain_sum;    // sum over bonded partners of (r - r0)/r0
   int *nbonded;          // bonded partners M_i
   double *pressure;      // P_i = -chi xi_i
-  bigint nbreaks;        // bonds broken since the pair style was defined
+  bigint nbreaks;        // bonds broken here since the style was defined (sum over ranks: all)
 
   // coefficients of one type pair (index [i][j] below)
   struct Coeffs {
