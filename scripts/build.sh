@@ -5,7 +5,7 @@
 # Extra arguments are passed to cmake's configure step (e.g. -D LAMMPS_SOURCE_DIR=...).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
-dir="$root/build"; opts=(-D CMAKE_BUILD_TYPE=RelWithDebInfo)
+dir="$root/build"; opts=(-D CMAKE_BUILD_TYPE=Release)
 if [ "${1:-}" = "--sanitize" ]; then
   # -O2 -g: sanitizers stay exact, Eigen and the long physics tests stay fast
   shift; dir="$root/build-asan"; opts=(-D CMAKE_BUILD_TYPE=RelWithDebInfo -D MCA_SANITIZE=ON)
