@@ -28,6 +28,17 @@ using namespace FixConst;
 using D3Q19::Q;
 
 namespace {
+// the row kernel compiled for the vector units of the running CPU (AVX-512, AVX2, or the
+// baseline of the build), chosen once at load time
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+__attribute__((target_clones("default", "arch=x86-64-v3", "arch=x86-64-v4")))
+#endif
+void collide_row_for_cpu(const D3Q19::Row &row, const double *accel, double force_scale,
+                 D3Q19::Relaxation r)
+{
+  D3Q19::collide_row(row, accel, force_scale, r);
+}
+
 const char *face_names[6] = {"xlo", "xhi", "ylo", "yhi", "zlo", "zhi"};
 constexpr double TRT_MAGIC = 3.0 / 16.0;
 constexpr double RESTART_MAGIC = 19.0319;    // tags the fluid block of a restart file
@@ -203,7 +214,7 @@ void FixLbeD3Q19::initialize(const std::function<void(const double *, double &, 
           f[size_t(q) * ncell + c] = D3Q19::equilibrium(q, rho_lat, u_lat);
         const size_t node = (size_t(k) * n[1] + j) * n[0] + i;
         rho_node[node] = rho_lat;
-        for (int d = 0; d < 3; d++) u_node[3 * node + d] = u_lat[d];
+        for (int d = 0; d < 3; d++) u_node[d * rho_node.size() + node] = u_lat[d];
       }
 }
 
@@ -250,9 +261,8 @@ void FixLbeD3Q19::end_of_step()
 void FixLbeD3Q19::step()
 {
   exchange_halo();
-  stream_collide();
+  stream_collide();    // also sums the global vector
   std::swap(f, fnew);
-  update_totals();
   fluid_steps++;
   if (vtk_every && fluid_steps % vtk_every == 0) write_vtk();
   if (totals[5] > 0.1 * std::sqrt(3.0) && comm->me == 0)
@@ -322,54 +332,81 @@ void FixLbeD3Q19::stream_collide()
                                body_accel[1] * dt_fluid * dt_fluid / dx,
                                body_accel[2] * dt_fluid * dt_fluid / dx};
   const double force_to_lattice = dt_fluid * dt_fluid / (rho0 * dx);
-  const double velocity_to_lattice = dt_fluid / dx;
   int offset[Q];
   for (int q = 0; q < Q; q++)
     offset[q] =
         D3Q19::c[q][0] * stride[0] + D3Q19::c[q][1] * stride[1] + D3Q19::c[q][2] * stride[2];
+  const int nx = n[0];
+  const size_t nodes = rho_node.size();
+  row_buffer.resize(size_t(Q + 8) * nx);
+  double *buffer = row_buffer.data();
+  const bool wall_x_lo = wall[0] && lo[0] == 0,
+             wall_x_hi = wall[1] && lo[0] + nx == global_cells[0];
+  double partial[5] = {0.0, 0.0, 0.0, 0.0, 0.0}, umax2 = 0.0;
 
+  D3Q19::Row row;
+  row.nx = nx;
+  row.scratch = buffer + size_t(Q) * nx;
   for (int k = 0; k < n[2]; k++)
-    for (int j = 0; j < n[1]; j++)
-      for (int i = 0; i < n[0]; i++) {
-        const int c = cell(i, j, k);
-        const int g[3] = {lo[0] + i, lo[1] + j, lo[2] + k};
-        double fin[Q];
-        bool next_to_wall = false;
-        for (int d = 0; d < 3; d++)
-          next_to_wall = next_to_wall || (wall[2 * d] && g[d] == 0) ||
-                         (wall[2 * d + 1] && g[d] == global_cells[d] - 1);
+    for (int j = 0; j < n[1]; j++) {
+      const int c0 = cell(0, j, k);
+      const size_t node0 = (size_t(k) * n[1] + j) * nx;
+      // pull streaming: direction q of node c comes from node c - c_q
+      for (int q = 0; q < Q; q++) row.fin[q] = &f[size_t(q) * ncell + c0 - offset[q]];
+      // populations that would come through a wall face come from bounce-back instead, in a
+      // copy of the row
+      const int gy = lo[1] + j, gz = lo[2] + k;
+      const bool wall_row = (wall[2] && gy == 0) || (wall[3] && gy == global_cells[1] - 1) ||
+                            (wall[4] && gz == 0) || (wall[5] && gz == global_cells[2] - 1);
+      if (wall_row || wall_x_lo || wall_x_hi) {
         for (int q = 0; q < Q; q++) {
-          // which wall face, if any, lies between this node and its upstream neighbour
-          int face = -1;
-          for (int d = 0; d < 3 && face < 0 && next_to_wall; d++) {
-            const int src = g[d] - D3Q19::c[q][d];
-            if (src < 0 && wall[2 * d]) face = 2 * d;
-            if (src >= global_cells[d] && wall[2 * d + 1]) face = 2 * d + 1;
-          }
-          if (face < 0) {
-            fin[q] = f[size_t(q) * ncell + c - offset[q]];
-          } else {
-            const int o = D3Q19::opposite(q);
-            double cu = 0.0;
-            for (int d = 0; d < 3; d++)
-              cu += D3Q19::c[q][d] * wall_u[face][d] * velocity_to_lattice;
-            fin[q] = f[size_t(o) * ncell + c] + 2.0 * D3Q19::w[q] * cu / D3Q19::CS2;
-          }
+          std::copy(row.fin[q], row.fin[q] + nx, buffer + size_t(q) * nx);
+          row.fin[q] = buffer + size_t(q) * nx;
         }
-        double rho, mom[3];
-        D3Q19::moments(fin, rho, mom);
-        const size_t node = (size_t(k) * n[1] + j) * n[0] + i;
-        double force[3], u[3], du[3];
-        for (int d = 0; d < 3; d++) {
-          force[d] = rho * accel_lat[d] + node_force[3 * node + d] * force_to_lattice;
-          u[d] = mom[d] / rho;
-          du[d] = force[d] / rho;
+        if (wall_row) {
+          for (int i = 0; i < nx; i++) bounce_back(buffer, i, j, k);
+        } else {
+          if (wall_x_lo) bounce_back(buffer, 0, j, k);
+          if (wall_x_hi) bounce_back(buffer, nx - 1, j, k);
         }
-        D3Q19::collide(fin, rho, u, du, relax);
-        for (int q = 0; q < Q; q++) fnew[size_t(q) * ncell + c] = fin[q];
-        rho_node[node] = rho;
-        for (int d = 0; d < 3; d++) u_node[3 * node + d] = (mom[d] + 0.5 * force[d]) / rho;
       }
+      for (int q = 0; q < Q; q++) row.fout[q] = &fnew[size_t(q) * ncell + c0];
+      for (int d = 0; d < 3; d++) {
+        row.force[d] = &node_force[d * nodes + node0];
+        row.ustar[d] = &u_node[d * nodes + node0];
+      }
+      row.rho = &rho_node[node0];
+      collide_row_for_cpu(row, accel_lat, force_to_lattice, relax);
+      accumulate_totals(node0, nx, partial, umax2);
+    }
+  reduce_totals(partial, umax2);
+}
+
+/* ----------------------------------------------------------------------
+   halfway bounce-back at wall faces for local node (i, j, k) of the current row: a population
+   that would stream in from beyond a wall face is the node's own opposite population
+   reflected there, plus 2 w rho0 c.u_wall / c_s^2 for a moving wall (Ladd 1994)
+------------------------------------------------------------------------- */
+
+void FixLbeD3Q19::bounce_back(double *fin, int i, int j, int k) const
+{
+  const int nx = n[0];
+  const int g[3] = {lo[0] + i, lo[1] + j, lo[2] + k};
+  const int c = cell(i, j, k);
+  const double velocity_to_lattice = dt_fluid / dx;
+  for (int q = 1; q < Q; q++) {
+    int face = -1;
+    for (int d = 0; d < 3 && face < 0; d++) {
+      const int src = g[d] - D3Q19::c[q][d];
+      if (src < 0 && wall[2 * d]) face = 2 * d;
+      if (src >= global_cells[d] && wall[2 * d + 1]) face = 2 * d + 1;
+    }
+    if (face < 0) continue;
+    double cu = 0.0;
+    for (int d = 0; d < 3; d++) cu += D3Q19::c[q][d] * wall_u[face][d] * velocity_to_lattice;
+    fin[size_t(q) * nx + i] =
+        f[size_t(D3Q19::opposite(q)) * ncell + c] + 2.0 * D3Q19::w[q] * cu / D3Q19::CS2;
+  }
 }
 
 /* ----------------------------------------------------------------------
@@ -378,20 +415,34 @@ void FixLbeD3Q19::stream_collide()
 
 void FixLbeD3Q19::update_totals()
 {
-  double local[5] = {0.0, 0.0, 0.0, 0.0, 0.0}, umax = 0.0;
+  double partial[5] = {0.0, 0.0, 0.0, 0.0, 0.0}, umax2 = 0.0;
+  accumulate_totals(0, rho_node.size(), partial, umax2);
+  reduce_totals(partial, umax2);
+}
+
+// sums over count local nodes from node0 on (lattice units): mass, momentum, energy, max u^2
+void FixLbeD3Q19::accumulate_totals(size_t node0, size_t count, double *partial,
+                                    double &umax2) const
+{
   const size_t nodes = rho_node.size();
-  for (size_t node = 0; node < nodes; node++) {
-    const double rho = rho_node[node];
-    const double *u = &u_node[3 * node];
-    const double uu = u[0] * u[0] + u[1] * u[1] + u[2] * u[2];
-    local[0] += rho;
-    for (int d = 0; d < 3; d++) local[1 + d] += rho * u[d];
-    local[4] += 0.5 * rho * uu;
-    umax = std::max(umax, uu);
+  const double *ux = &u_node[node0], *uy = ux + nodes, *uz = uy + nodes;
+  const double *rho = &rho_node[node0];
+  for (size_t m = 0; m < count; m++) {
+    const double uu = ux[m] * ux[m] + uy[m] * uy[m] + uz[m] * uz[m];
+    partial[0] += rho[m];
+    partial[1] += rho[m] * ux[m];
+    partial[2] += rho[m] * uy[m];
+    partial[3] += rho[m] * uz[m];
+    partial[4] += 0.5 * rho[m] * uu;
+    umax2 = std::max(umax2, uu);
   }
+}
+
+void FixLbeD3Q19::reduce_totals(const double *partial, double umax2)
+{
   double global[5];
-  MPI_Allreduce(local, global, 5, MPI_DOUBLE, MPI_SUM, world);
-  MPI_Allreduce(&umax, &totals[5], 1, MPI_DOUBLE, MPI_MAX, world);
+  MPI_Allreduce(partial, global, 5, MPI_DOUBLE, MPI_SUM, world);
+  MPI_Allreduce(&umax2, &totals[5], 1, MPI_DOUBLE, MPI_MAX, world);
   const double cell_mass = rho0 * dx * dx * dx, speed = dx / dt_fluid;
   totals[0] = global[0] * cell_mass;
   for (int d = 0; d < 3; d++) totals[1 + d] = global[1 + d] * cell_mass * speed;
@@ -413,9 +464,9 @@ double FixLbeD3Q19::density(int i, int j, int k) const
 
 std::array<double, 3> FixLbeD3Q19::velocity(int i, int j, int k) const
 {
-  const double *u = &u_node[3 * ((size_t(k) * n[1] + j) * n[0] + i)];
+  const size_t node = (size_t(k) * n[1] + j) * n[0] + i, nodes = rho_node.size();
   const double s = dx / dt_fluid;
-  return {u[0] * s, u[1] * s, u[2] * s};
+  return {u_node[node] * s, u_node[nodes + node] * s, u_node[2 * nodes + node] * s};
 }
 
 /* ----------------------------------------------------------------------
@@ -434,7 +485,7 @@ void FixLbeD3Q19::gather_global(std::vector<double> &global)
         const size_t node = (size_t(k) * n[1] + j) * n[0] + i;
         for (int q = 0; q < Q; q++) mine.push_back(f[size_t(q) * ncell + c]);
         mine.push_back(rho_node[node]);
-        for (int d = 0; d < 3; d++) mine.push_back(u_node[3 * node + d]);
+        for (int d = 0; d < 3; d++) mine.push_back(u_node[d * rho_node.size() + node]);
       }
   int block[6] = {lo[0], lo[1], lo[2], n[0], n[1], n[2]};
   std::vector<int> blocks(6 * comm->nprocs), counts(comm->nprocs), displs(comm->nprocs);
@@ -502,7 +553,7 @@ void FixLbeD3Q19::restart(char *buf)
         const size_t node = (size_t(k) * n[1] + j) * n[0] + i;
         for (int q = 0; q < Q; q++) f[size_t(q) * ncell + c] = v[q];
         rho_node[node] = v[Q];
-        for (int d = 0; d < 3; d++) u_node[3 * node + d] = v[Q + 1 + d];
+        for (int d = 0; d < 3; d++) u_node[d * rho_node.size() + node] = v[Q + 1 + d];
       }
 }
 
@@ -544,8 +595,8 @@ void FixLbeD3Q19::write_vtk()
               "NumberOfComponents=\"3\" format=\"ascii\">\n");
   const double speed = dx / dt_fluid;
   for (size_t node = 0; node < rho_node.size(); node++)
-    fprintf(fp, "%.10g %.10g %.10g\n", u_node[3 * node] * speed, u_node[3 * node + 1] * speed,
-            u_node[3 * node + 2] * speed);
+    fprintf(fp, "%.10g %.10g %.10g\n", u_node[node] * speed, u_node[rho_node.size() + node] * speed,
+            u_node[2 * rho_node.size() + node] * speed);
   fprintf(fp, "</DataArray>\n</CellData>\n</Piece>\n</ImageData>\n</VTKFile>\n");
   fclose(fp);
 

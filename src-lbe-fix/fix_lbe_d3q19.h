@@ -50,7 +50,8 @@ class FixLbeD3Q19 : public Fix {
   void initialize(const std::function<void(const double *x, double &rho, double *u)> &field);
   // advance the fluid by one step (what end_of_step does every nevery steps)
   void step();
-  // per-node external force density (coupling input, physical units force/volume), zero by default
+  // per-node external force density (coupling input, physical units force/volume), zero by
+  // default; component d of local node m at node_force[d * nodes + m]
   std::vector<double> node_force;
 
  private:
@@ -63,7 +64,8 @@ class FixLbeD3Q19 : public Fix {
   std::array<std::array<double, 3>, 6> wall_u;    // wall velocities (physical)
   int stride[3], ncell;                           // with one halo layer per side
   std::vector<double> f, fnew;                    // populations, SoA: f[q * ncell + cell]
-  std::vector<double> rho_node, u_node;           // output fields (lattice units), per local node
+  std::vector<double> rho_node, u_node;    // output fields (lattice units): u_node[d * nodes + m]
+  std::vector<double> row_buffer;          // one row of pulled populations and kernel scratch
   double sublo_seen[3], subhi_seen[3];
   double totals[6];    // mass, momentum x y z, kinetic energy, Mach
 
@@ -71,7 +73,10 @@ class FixLbeD3Q19 : public Fix {
   void setup_lattice();
   void exchange_halo();
   void stream_collide();
+  void bounce_back(double *fin, int i, int j, int k) const;
   void update_totals();
+  void accumulate_totals(size_t node0, size_t count, double *partial, double &umax2) const;
+  void reduce_totals(const double *partial, double umax2);
   void gather_global(std::vector<double> &global);
   void write_vtk();
 };

@@ -10,6 +10,8 @@
 #define LMP_LBE_D3Q19_LATTICE_H
 
 #include <array>
+#include <cstddef>
+#include <utility>
 
 namespace LAMMPS_NS {
 namespace D3Q19 {
@@ -107,6 +109,132 @@ inline void collide(double *f, double rho, const double *u, const double *du, Re
     f[q] += -r.plus * sym - r.minus * anti + dedm[q];
     f[q + 1] += -r.plus * sym + r.minus * anti + dedm[q + 1];
   }
+}
+
+/* ----------------------------------------------------------------------
+   Row kernel: collide() for the nx nodes of one lattice row at once, every loop running over
+   the nodes so that it vectorises (structure of arrays, directions unrolled at compile time).
+   For each pair (q, qbar = q + 1) with c_qbar = -c_q it relaxes the sum s = N_q + N_qbar
+   towards s^eq = 2 w rho (1 + 9/2 (c.u)^2 - 3/2 u^2) at rate omega+ and the difference
+   m = N_q - N_qbar towards m^eq = 6 w rho c.u at rate omega-, and adds the exact-difference
+   terms ds, dm of N^eq(rho, v) - N^eq(rho, u), v = u + F/rho: algebraically the same as
+   collide() (the tests compare both).
+------------------------------------------------------------------------- */
+
+#if defined(__clang__)
+#define LBE_VECTOR_LOOP _Pragma("clang loop vectorize(assume_safety)")
+#elif defined(__GNUC__)
+#define LBE_VECTOR_LOOP _Pragma("GCC ivdep")
+#else
+#define LBE_VECTOR_LOOP
+#endif
+
+// calls fn(std::integral_constant<int, p>) for the nine direction pairs p = 0..8
+template <typename Fn, int... P>
+inline void for_each_pair(Fn &&fn, std::integer_sequence<int, P...>)
+{
+  (fn(std::integral_constant<int, P>{}), ...);
+}
+template <typename Fn> inline void for_each_pair(Fn &&fn)
+{
+  for_each_pair(fn, std::make_integer_sequence<int, (Q - 1) / 2>{});
+}
+
+struct Row {
+  int nx;                    // nodes in the row
+  const double *fin[Q];      // pulled populations of node i at fin[q][i]
+  double *fout[Q];           // post-collision populations of node i at fout[q][i]
+  const double *force[3];    // external force density per node (scaled by force_scale)
+  double *rho;               // out: density
+  double *ustar[3];          // out: half-step velocity u* = (j + F/2) / rho
+  double *scratch;           // at least 8 * nx doubles
+};
+
+// accel: body acceleration (lattice units), so that F = rho * accel + force_scale * force
+inline void collide_row(const Row &row, const double *accel, double force_scale, Relaxation r)
+{
+  const int nx = row.nx;
+  const double *const *fin = row.fin;
+  double *rho = row.rho;
+  double *ux = row.scratch, *uy = ux + nx, *uz = uy + nx, *vx = uz + nx, *vy = vx + nx,
+         *vz = vy + nx, *usq = vz + nx, *vsq = usq + nx;
+  double *jx = row.ustar[0], *jy = row.ustar[1], *jz = row.ustar[2];
+
+  // moments: rho and j, accumulated pair by pair (j written to u* first)
+  LBE_VECTOR_LOOP
+  for (int i = 0; i < nx; i++) {
+    rho[i] = fin[0][i];
+    jx[i] = jy[i] = jz[i] = 0.0;
+  }
+  for_each_pair([&](auto p) {
+    constexpr int q = 2 * decltype(p)::value + 1;
+    const double *fq = fin[q], *fqbar = fin[q + 1];
+    LBE_VECTOR_LOOP
+    for (int i = 0; i < nx; i++) {
+      const double diff = fq[i] - fqbar[i];
+      rho[i] += fq[i] + fqbar[i];
+      if constexpr (c[q][0] != 0) jx[i] += c[q][0] * diff;
+      if constexpr (c[q][1] != 0) jy[i] += c[q][1] * diff;
+      if constexpr (c[q][2] != 0) jz[i] += c[q][2] * diff;
+    }
+  });
+
+  // velocities u = j / rho and v = u + F / rho, u* = u + F / (2 rho)
+  const double *fx = row.force[0], *fy = row.force[1], *fz = row.force[2];
+  LBE_VECTOR_LOOP
+  for (int i = 0; i < nx; i++) {
+    const double inv = 1.0 / rho[i];
+    const double dux = accel[0] + force_scale * fx[i] * inv;
+    const double duy = accel[1] + force_scale * fy[i] * inv;
+    const double duz = accel[2] + force_scale * fz[i] * inv;
+    ux[i] = jx[i] * inv;
+    uy[i] = jy[i] * inv;
+    uz[i] = jz[i] * inv;
+    vx[i] = ux[i] + dux;
+    vy[i] = uy[i] + duy;
+    vz[i] = uz[i] + duz;
+    usq[i] = ux[i] * ux[i] + uy[i] * uy[i] + uz[i] * uz[i];
+    vsq[i] = vx[i] * vx[i] + vy[i] * vy[i] + vz[i] * vz[i];
+    jx[i] = ux[i] + 0.5 * dux;
+    jy[i] = uy[i] + 0.5 * duy;
+    jz[i] = uz[i] + 0.5 * duz;
+  }
+
+  // rest population
+  {
+    const double *f0 = fin[0];
+    double *out = row.fout[0];
+    LBE_VECTOR_LOOP
+    for (int i = 0; i < nx; i++) {
+      const double wrho = w[0] * rho[i];
+      const double eq = wrho * (1.0 - 1.5 * usq[i]);
+      out[i] = f0[i] - r.plus * (f0[i] - eq) - 1.5 * wrho * (vsq[i] - usq[i]);
+    }
+  }
+  // direction pairs
+  for_each_pair([&](auto p) {
+    constexpr int q = 2 * decltype(p)::value + 1;
+    constexpr double cx = c[q][0], cy = c[q][1], cz = c[q][2];
+    const double *fq = fin[q], *fqbar = fin[q + 1];
+    double *out = row.fout[q], *outbar = row.fout[q + 1];
+    LBE_VECTOR_LOOP
+    for (int i = 0; i < nx; i++) {
+      double cu = 0.0, cv = 0.0;
+      if constexpr (cx != 0) cu += cx * ux[i], cv += cx * vx[i];
+      if constexpr (cy != 0) cu += cy * uy[i], cv += cy * vy[i];
+      if constexpr (cz != 0) cu += cz * uz[i], cv += cz * vz[i];
+      const double wrho2 = 2.0 * w[q] * rho[i];
+      const double sum_eq = wrho2 * (1.0 + 4.5 * cu * cu - 1.5 * usq[i]);
+      const double diff_eq = 3.0 * wrho2 * cu;
+      const double dsum = wrho2 * (4.5 * (cv * cv - cu * cu) - 1.5 * (vsq[i] - usq[i]));
+      const double ddiff = 3.0 * wrho2 * (cv - cu);
+      const double sum = fq[i] + fqbar[i], diff = fq[i] - fqbar[i];
+      const double sum_new = sum - r.plus * (sum - sum_eq) + dsum;
+      const double diff_new = diff - r.minus * (diff - diff_eq) + ddiff;
+      out[i] = 0.5 * (sum_new + diff_new);
+      outbar[i] = 0.5 * (sum_new - diff_new);
+    }
+  });
 }
 
 }    // namespace D3Q19

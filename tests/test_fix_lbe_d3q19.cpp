@@ -52,6 +52,50 @@ TEST(D3Q19Kernel, ExactDifferenceForcingAddsExactlyTheForce)
   }
 }
 
+/* ----------------------------------------------------------------------
+   the row kernel the fix runs is the node kernel above, node by node (to round-off), for
+   BGK and TRT, with a body acceleration and a per-node force
+------------------------------------------------------------------------- */
+
+TEST(D3Q19Kernel, RowKernelEqualsNodeKernel)
+{
+  constexpr int Q = D3Q19::Q, NX = 13;    // odd length: vector body and remainder both run
+  std::vector<double> fin(Q * NX), fout(Q * NX), scratch(8 * NX), rho(NX), ustar(3 * NX),
+      force(3 * NX);
+  for (int i = 0; i < NX; i++) {
+    const double u0[3] = {0.03 * std::sin(i), -0.02 * std::cos(2.0 * i), 0.01 * i / NX};
+    for (int q = 0; q < Q; q++)
+      fin[q * NX + i] =
+          D3Q19::equilibrium(q, 1.0 + 0.01 * i, u0) * (1.0 + 0.02 * std::sin(3.0 * q + i));
+    for (int d = 0; d < 3; d++) force[d * NX + i] = 1e-4 * std::cos(i + 2.0 * d);
+  }
+  const double accel[3] = {2e-5, 0.0, -1e-5}, scale = 0.5;
+  D3Q19::Row row;
+  row.nx = NX;
+  for (int q = 0; q < Q; q++) row.fin[q] = &fin[q * NX], row.fout[q] = &fout[q * NX];
+  for (int d = 0; d < 3; d++) row.force[d] = &force[d * NX], row.ustar[d] = &ustar[d * NX];
+  row.rho = rho.data();
+  row.scratch = scratch.data();
+  for (auto relax : {D3Q19::bgk(0.7), D3Q19::trt(1.3, 3.0 / 16.0)}) {
+    D3Q19::collide_row(row, accel, scale, relax);
+    for (int i = 0; i < NX; i++) {
+      double f[Q], r, j[3], u[3], du[3];
+      for (int q = 0; q < Q; q++) f[q] = fin[q * NX + i];
+      D3Q19::moments(f, r, j);
+      for (int d = 0; d < 3; d++) {
+        const double total_force = r * accel[d] + scale * force[d * NX + i];
+        u[d] = j[d] / r;
+        du[d] = total_force / r;
+        EXPECT_NEAR(ustar[d * NX + i], (j[d] + 0.5 * total_force) / r, 1e-15);
+      }
+      EXPECT_NEAR(rho[i], r, 1e-15);
+      D3Q19::collide(f, r, u, du, relax);
+      // same algebra, other evaluation order: a few ulp of populations below 1
+      for (int q = 0; q < Q; q++) EXPECT_NEAR(fout[q * NX + i], f[q], 1e-15) << "q " << q;
+    }
+  }
+}
+
 class FixLbe : public MCATest::LammpsTest {
  protected:
   FixLbeD3Q19 *fluid()

@@ -1,0 +1,231 @@
+#!/usr/bin/env bash
+# Build LAMMPS 4 Feb 2025 from Debian 13's source package (lammps 20250204+dfsg.1-2) into a cache
+# folder, to port lammps-mca to the current LAMMPS API and to run the BPM / LATBOLTZ peers
+# (DESIGN.md sec. 3-4). The system's apt state is untouched: the trixie deb-src entry, its
+# package lists and apt's caches live in a private apt configuration under the cache.
+# Idempotent: every finished step leaves a stamp; a second run returns in seconds.
+#
+#   scripts/build-lammps-2025.sh        # fetch, build, install, check; prints the prefix
+#   LAMMPS_MCA_CACHE=DIR ...            # cache root (default ~/.cache/lammps-mca)
+#   JOBS=N ...                          # parallel build jobs (default 2, at nice 15)
+set -euo pipefail
+
+cache="${LAMMPS_MCA_CACHE:-$HOME/.cache/lammps-mca}"
+debversion=20250204+dfsg.1-2
+upstream=${debversion%-*}                       # 20250204+dfsg.1
+suite=trixie
+jobs="${JOBS:-2}"
+
+src="$cache/lammps-2025-$debversion"            # extracted Debian source (cmake/, src/, ...)
+build="$cache/build-lammps-2025-$debversion"    # CMake build folder
+prefix="$cache/install-lammps-2025-$debversion" # make install: bin/lmp, lib/, include/lammps/
+aptdir="$cache/apt-$suite-src"                  # private apt configuration, lists and caches
+download="$cache/download-2025"                 # .dsc, .orig.tar.xz, .debian.tar.xz
+echo "lammps-2025: source  $src"
+echo "lammps-2025: build   $build"
+echo "lammps-2025: prefix  $prefix"
+
+sudo_cmd=()
+if [ "$(id -u)" != 0 ]; then sudo_cmd=(sudo); fi
+
+# ---------------------------------------------------------------- build dependencies
+packages=(dpkg-dev xz-utils cmake g++ make libopenmpi-dev openmpi-bin libpng-dev libjpeg-dev
+  zlib1g-dev)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "lammps-2025: installing ${missing[*]}"
+  "${sudo_cmd[@]}" apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends \
+    "${missing[@]}" >/dev/null
+fi
+
+# ---------------------------------------------------------------- 1. fetch + extract
+dsc="$download/lammps_$debversion.dsc"
+orig() { ls "$download"/lammps_"$upstream".orig.tar.* 2>/dev/null | head -n 1; }
+if [ ! -f "$src/.complete" ]; then
+  if [ ! -f "$dsc" ] || [ ! -f "$download/lammps_$debversion.debian.tar.xz" ] || [ -z "$(orig)" ]
+  then
+    mkdir -p "$aptdir/lists/partial" "$aptdir/cache/archives/partial" "$aptdir/sources.list.d"
+    # URIs and Signed-By of the machine's main Debian archive entry (the one that carries the
+    # bare release codename), deb822 first, then the one-line sources.list format.
+    codename=$(. /etc/os-release && echo "${VERSION_CODENAME:-}")
+    entry=""
+    for f in /etc/apt/sources.list.d/*.sources; do
+      [ -f "$f" ] || continue
+      entry=$(awk -v c="$codename" 'BEGIN{RS=""; FS="\n"}
+        {
+          types=""; uris=""; suites=""; signed=""
+          for (i = 1; i <= NF; i++) {
+            if ($i ~ /^Types:/)     { types = $i;  sub(/^Types:[ \t]*/, "", types) }
+            if ($i ~ /^URIs:/)      { uris = $i;   sub(/^URIs:[ \t]*/, "", uris) }
+            if ($i ~ /^Suites:/)    { suites = $i; sub(/^Suites:[ \t]*/, "", suites) }
+            if ($i ~ /^Signed-By:/) { signed = $i; sub(/^Signed-By:[ \t]*/, "", signed) }
+          }
+          if ((" " types " ") !~ / deb /) next
+          if ((" " suites " ") !~ (" " c " ")) next
+          print uris "|" signed; exit
+        }' "$f")
+      [ -n "$entry" ] && break
+    done
+    if [ -z "$entry" ] && [ -f /etc/apt/sources.list ]; then
+      entry=$(awk -v c="$codename" '$1 == "deb" {
+          signed = ""; i = 2
+          if ($2 ~ /^\[/) {
+            while (i <= NF) {
+              if ($i ~ /signed-by=/) { signed = $i; sub(/.*signed-by=/, "", signed); sub(/\]$/, "", signed) }
+              if ($i ~ /\]$/) { i++; break }
+              i++
+            }
+          }
+          if ($(i + 1) == c) { print $i "|" signed; exit }
+        }' /etc/apt/sources.list)
+    fi
+    [ -n "$entry" ] || { echo "lammps-2025: no 'deb' entry for '$codename' in /etc/apt" >&2; exit 1; }
+    uris=${entry%%|*}
+    signed=${entry#*|}
+    {
+      printf 'Types: deb-src\nURIs: %s\nSuites: %s\nComponents: main\n' "$uris" "$suite"
+      [ -n "$signed" ] && printf 'Signed-By: %s\n' "$signed"
+    } >"$aptdir/sources.list.d/$suite-src.sources"
+    echo "lammps-2025: private apt source $aptdir/sources.list.d/$suite-src.sources ($uris $suite)"
+
+    apt_opts=(-o "Dir::Etc::SourceList=/dev/null" -o "Dir::Etc::SourceParts=$aptdir/sources.list.d"
+      -o "Dir::State::Lists=$aptdir/lists" -o "Dir::Cache=$aptdir/cache"
+      -o "Acquire::Languages=none" -o "APT::Get::List-Cleanup=false")
+    # root: the _apt download user cannot enter $HOME; download as root without the warning
+    if [ "$(id -u)" = 0 ]; then apt_opts+=(-o "APT::Sandbox::User=root"); fi
+    log="$aptdir/update.log"
+    if ! apt-get "${apt_opts[@]}" update >"$log" 2>&1 \
+      || grep -qE '^(W|E):' "$log"; then
+      cat "$log" >&2
+      if grep -q NO_PUBKEY "$log"; then
+        echo "lammps-2025: the $suite Release file is signed by a key that ${signed:-the keyrings of apt}" \
+          "lacks; a newer debian-archive-keyring (2023.3+deb12u2 or later on Debian 12) has" \
+          "the $suite keys" >&2
+      fi
+      exit 1
+    fi
+    mkdir -p "$download"
+    # apt-get may fetch every file and still exit non-zero (DESIGN.md sec. 3): check the files
+    (cd "$download" && apt-get "${apt_opts[@]}" source --download-only "lammps=$debversion") \
+      >"$aptdir/source.log" 2>&1 || true
+    if [ -z "$(orig)" ] || [ ! -f "$download/lammps_$debversion.debian.tar.xz" ]; then
+      cat "$aptdir/source.log" >&2
+      echo "lammps-2025: lammps=$debversion not fetched into $download" >&2
+      exit 1
+    fi
+    if [ ! -f "$dsc" ]; then
+      # The mirror may lack the .dsc (404) while serving both tarballs. The signed Sources index
+      # holds every field dpkg-source needs, checksums included: rebuild the .dsc from it (less
+      # its own line and the OpenPGP signature) and let dpkg-source verify the tarballs.
+      apt-cache "${apt_opts[@]}" showsrc lammps | awk -v v="$debversion" '
+        BEGIN { RS = ""; FS = "\n" }
+        {
+          found = 0
+          for (i = 1; i <= NF; i++) if ($i == "Version: " v) found = 1
+          if (!found) next
+          keep = 0
+          for (i = 1; i <= NF; i++) {
+            if ($i ~ /^[A-Za-z0-9-]+:/) {
+              f = $i; sub(/:.*/, "", f)
+              keep = (f ~ /^(Package|Binary|Architecture|Version|Maintainer|Format|Files|Checksums-Sha256)$/)
+              if (f == "Package") sub(/^Package:/, "Source:", $i)
+            } else if ($i ~ /\.dsc$/) continue
+            if (keep) print $i
+          }
+          exit
+        }' >"$dsc.partial"
+      grep -q '^Checksums-Sha256:' "$dsc.partial" \
+        || { echo "lammps-2025: lammps $debversion not in the $suite Sources index" >&2; exit 1; }
+      mv "$dsc.partial" "$dsc"
+      echo "lammps-2025: $(basename "$dsc") missing on the mirror; rebuilt from the signed Sources index"
+    fi
+  fi
+  echo "lammps-2025: extracting $(basename "$dsc") (with Debian's patches)"
+  rm -rf "$src" "$src.partial"
+  mkdir -p "$(dirname "$src")"
+  dpkg-source --no-check -x "$dsc" "$src.partial" >/dev/null
+  mv "$src.partial" "$src"
+  touch "$src/.complete"
+fi
+grep -q '"4 Feb 2025"' "$src/src/version.h" \
+  || { echo "lammps-2025: $src/src/version.h is not LAMMPS 4 Feb 2025" >&2; exit 1; }
+
+# ---------------------------------------------------------------- 2. configure, build, install
+cmake_opts=(-D CMAKE_BUILD_TYPE=Release -D "CMAKE_INSTALL_PREFIX=$prefix"
+  -D CMAKE_INSTALL_LIBDIR=lib -D BUILD_SHARED_LIBS=on -D BUILD_MPI=on -D BUILD_OMP=off
+  -D LAMMPS_SIZES=smallbig
+  -D PKG_PLUGIN=on -D PKG_GRANULAR=on -D PKG_BPM=on -D PKG_MOLECULE=on -D PKG_LATBOLTZ=on
+  -D PKG_EXTRA-FIX=on -D PKG_EXTRA-COMPUTE=on
+  -D WITH_PNG=on -D WITH_JPEG=on -D WITH_GZIP=on -D WITH_FFMPEG=off
+  -D DOWNLOAD_POTENTIALS=off -D BUILD_TOOLS=off -D BUILD_DOC=off -D ENABLE_TESTING=off)
+# the options are the stamp's content: changing them here re-configures
+stamp_configure="$build/.configured"
+stamp_install="$prefix/.complete"
+if [ ! -f "$stamp_configure" ] || [ "$(cat "$stamp_configure")" != "${cmake_opts[*]}" ]; then
+  rm -f "$stamp_install"
+  start=$SECONDS
+  nice -n 15 cmake -S "$src/cmake" -B "$build" "${cmake_opts[@]}" >"$build.configure.log" 2>&1 \
+    || { tail -n 40 "$build.configure.log" >&2; exit 1; }
+  echo "lammps-2025: configured in $((SECONDS - start)) s (log $build.configure.log)"
+  printf '%s' "${cmake_opts[*]}" >"$stamp_configure"
+fi
+if [ ! -f "$stamp_install" ] || [ ! -x "$prefix/bin/lmp" ]; then
+  start=$SECONDS
+  nice -n 15 cmake --build "$build" -j "$jobs" >"$build.build.log" 2>&1 \
+    || { grep -E 'error|Error' "$build.build.log" | head -n 40 >&2; exit 1; }
+  echo "lammps-2025: built in $((SECONDS - start)) s (log $build.build.log)"
+  nice -n 15 cmake --install "$build" >"$build.install.log" 2>&1 \
+    || { tail -n 20 "$build.install.log" >&2; exit 1; }
+  for f in bin/lmp include/lammps/lammps.h include/lammps/atom_vec.h \
+    lib/cmake/LAMMPS/LAMMPSConfig.cmake; do
+    [ -e "$prefix/$f" ] || { echo "lammps-2025: $prefix/$f missing after install" >&2; exit 1; }
+  done
+  ls "$prefix"/lib/liblammps.so* >/dev/null
+  touch "$stamp_install"
+fi
+
+# ---------------------------------------------------------------- 3. check
+lmp="$prefix/bin/lmp"
+export LD_LIBRARY_PATH="$prefix/lib${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}"
+help=$("$lmp" -h)
+packages_line=$(echo "$help" | sed -n '/^Installed packages:/,/^List of individual style/p' \
+  | sed '1d;$d' | tr -s ' \n' ' ')
+for pkg in PLUGIN GRANULAR BPM LATBOLTZ MOLECULE EXTRA-FIX EXTRA-COMPUTE; do
+  case " $packages_line " in
+    *" $pkg "*) ;;
+    *) echo "lammps-2025: package $pkg missing from '$lmp -h'" >&2; exit 1 ;;
+  esac
+done
+stamp_check="$prefix/.checked"
+if [ ! -f "$stamp_check" ] || [ "$stamp_check" -ot "$stamp_install" ]; then
+  mpi=(mpiexec -np 2 --oversubscribe)
+  if [ "$(id -u)" = 0 ]; then mpi+=(--allow-run-as-root); fi
+  work=$(mktemp -d)
+  cat >"$work/in.check" <<'EOF'
+units lj
+atom_style atomic
+lattice fcc 0.8442
+region box block 0 6 0 6 0 6
+create_box 1 box
+create_atoms 1 box
+mass 1 1.0
+velocity all create 1.44 87287 loop geom
+pair_style lj/cut 2.5
+pair_coeff 1 1 1.0 1.0 2.5
+fix 1 all nve
+thermo 50
+run 100
+EOF
+  (cd "$work" && "${mpi[@]}" "$lmp" -in in.check -log none -echo none -screen none) \
+    || { echo "lammps-2025: 2-rank check run failed" >&2; rm -rf "$work"; exit 1; }
+  rm -rf "$work"
+  touch "$stamp_check"
+  echo "lammps-2025: 2-rank check run ok"
+fi
+echo "lammps-2025: packages $packages_line"
+echo "lammps-2025: $(echo "$help" | grep -m1 -E '^Large-scale|LAMMPS -' || echo "$help" | head -n 3)"
+echo "$prefix"
