@@ -89,6 +89,8 @@ target_include_directories(mca_lammps_headers SYSTEM INTERFACE "${LAMMPS_SOURCE_
 target_compile_definitions(mca_lammps_headers INTERFACE LAMMPS_SMALLBIG OMPI_SKIP_MPICXX=1
                            MPICH_SKIP_MPICXX=1 MCA_LAMMPS_VERSION=${MCA_LAMMPS_VERSION})
 target_link_libraries(mca_lammps_headers INTERFACE Eigen3::Eigen)
+# `omp simd` loop pragmas (vector reductions in the lattice kernels); no OpenMP runtime
+target_compile_options(mca_lammps_headers INTERFACE -fopenmp-simd)
 
 add_library(mca_warnings INTERFACE)
 target_compile_options(mca_warnings INTERFACE -Wall -Wextra -Wnon-virtual-dtor

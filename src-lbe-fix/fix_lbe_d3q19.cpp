@@ -28,15 +28,16 @@ using namespace FixConst;
 using D3Q19::Q;
 
 namespace {
-// the row kernel compiled for the vector units of the running CPU (AVX-512, AVX2, or the
-// baseline of the build), chosen once at load time
+// the row kernel and the row sums of the global vector, compiled for the vector units of the
+// running CPU (AVX-512, AVX2, or the baseline of the build), chosen once at load time
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
-__attribute__((target_clones("default", "arch=x86-64-v3", "arch=x86-64-v4")))
+__attribute__((flatten, target_clones("default", "arch=x86-64-v3", "arch=x86-64-v4")))
 #endif
 void collide_row_for_cpu(const D3Q19::Row &row, const double *accel, double force_scale,
-                 D3Q19::Relaxation r)
+                         D3Q19::Relaxation r, double *partial, double &umax2)
 {
   D3Q19::collide_row(row, accel, force_scale, r);
+  D3Q19::row_totals(row.nx, row.rho, row.ustar, partial, umax2);
 }
 
 const char *face_names[6] = {"xlo", "xhi", "ylo", "yhi", "zlo", "zhi"};
@@ -296,26 +297,31 @@ void FixLbeD3Q19::exchange_halo()
       const int from = (dir == 0 ? (at_lo && !periodic) : (at_hi && !periodic))
                            ? MPI_PROC_NULL
                            : comm->procneigh[d][dir == 0 ? 0 : 1];
-      auto for_plane = [&](int plane, const std::function<void(int)> &visit) {
+      // only the populations heading into the receiver's halo side are read from it by the
+      // pull step: those with c_d = +1 (sent up) or -1 (sent down), 5 of the 19
+      const int heading = dir == 0 ? 1 : -1;
+      int crossing[Q], ncrossing = 0;
+      for (int q = 0; q < Q; q++)
+        if (D3Q19::c[q][d] == heading) crossing[ncrossing++] = q;
+      auto for_plane = [&](int plane, auto &&visit) {
         int idx[3];
-        const int e1 = (d + 1) % 3, e2 = (d + 2) % 3;
+        const int e1 = d == 0 ? 1 : 0, e2 = d == 2 ? 1 : 2;    // inner: the smaller stride
         idx[d] = plane;
-        for (idx[e2] = range_lo[e2]; idx[e2] <= range_hi[e2]; idx[e2]++)
-          for (idx[e1] = range_lo[e1]; idx[e1] <= range_hi[e1]; idx[e1]++)
-            visit(cell(idx[0], idx[1], idx[2]));
+        for (int m = 0; m < ncrossing; m++) {
+          double *fq = &f[size_t(crossing[m]) * ncell];
+          for (idx[e2] = range_lo[e2]; idx[e2] <= range_hi[e2]; idx[e2]++)
+            for (idx[e1] = range_lo[e1]; idx[e1] <= range_hi[e1]; idx[e1]++)
+              visit(fq[cell(idx[0], idx[1], idx[2])]);
+        }
       };
       send.clear();
-      for_plane(send_plane, [&](int c) {
-        for (int q = 0; q < Q; q++) send.push_back(f[size_t(q) * ncell + c]);
-      });
+      for_plane(send_plane, [&](double &value) { send.push_back(value); });
       recv.assign(send.size(), 0.0);
       MPI_Sendrecv(send.data(), int(send.size()), MPI_DOUBLE, to, 0, recv.data(), int(recv.size()),
                    MPI_DOUBLE, from, 0, world, MPI_STATUS_IGNORE);
       if (from == MPI_PROC_NULL) continue;
       size_t m = 0;
-      for_plane(recv_plane, [&](int c) {
-        for (int q = 0; q < Q; q++) f[size_t(q) * ncell + c] = recv[m++];
-      });
+      for_plane(recv_plane, [&](double &value) { value = recv[m++]; });
     }
   }
 }
@@ -376,8 +382,7 @@ void FixLbeD3Q19::stream_collide()
         row.ustar[d] = &u_node[d * nodes + node0];
       }
       row.rho = &rho_node[node0];
-      collide_row_for_cpu(row, accel_lat, force_to_lattice, relax);
-      accumulate_totals(node0, nx, partial, umax2);
+      collide_row_for_cpu(row, accel_lat, force_to_lattice, relax, partial, umax2);
     }
   reduce_totals(partial, umax2);
 }
@@ -416,26 +421,10 @@ void FixLbeD3Q19::bounce_back(double *fin, int i, int j, int k) const
 void FixLbeD3Q19::update_totals()
 {
   double partial[5] = {0.0, 0.0, 0.0, 0.0, 0.0}, umax2 = 0.0;
-  accumulate_totals(0, rho_node.size(), partial, umax2);
-  reduce_totals(partial, umax2);
-}
-
-// sums over count local nodes from node0 on (lattice units): mass, momentum, energy, max u^2
-void FixLbeD3Q19::accumulate_totals(size_t node0, size_t count, double *partial,
-                                    double &umax2) const
-{
   const size_t nodes = rho_node.size();
-  const double *ux = &u_node[node0], *uy = ux + nodes, *uz = uy + nodes;
-  const double *rho = &rho_node[node0];
-  for (size_t m = 0; m < count; m++) {
-    const double uu = ux[m] * ux[m] + uy[m] * uy[m] + uz[m] * uz[m];
-    partial[0] += rho[m];
-    partial[1] += rho[m] * ux[m];
-    partial[2] += rho[m] * uy[m];
-    partial[3] += rho[m] * uz[m];
-    partial[4] += 0.5 * rho[m] * uu;
-    umax2 = std::max(umax2, uu);
-  }
+  const double *ustar[3] = {&u_node[0], &u_node[nodes], &u_node[2 * nodes]};
+  D3Q19::row_totals(int(nodes), rho_node.data(), ustar, partial, umax2);
+  reduce_totals(partial, umax2);
 }
 
 void FixLbeD3Q19::reduce_totals(const double *partial, double umax2)

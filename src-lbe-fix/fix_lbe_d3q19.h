@@ -75,7 +75,6 @@ class FixLbeD3Q19 : public Fix {
   void stream_collide();
   void bounce_back(double *fin, int i, int j, int k) const;
   void update_totals();
-  void accumulate_totals(size_t node0, size_t count, double *partial, double &umax2) const;
   void reduce_totals(const double *partial, double umax2);
   void gather_global(std::vector<double> &global);
   void write_vtk();

@@ -237,6 +237,31 @@ inline void collide_row(const Row &row, const double *accel, double force_scale,
   });
 }
 
+// sums over the nodes of a row (lattice units): mass, momentum x y z, kinetic energy, added to
+// partial[0..4], and the largest u*^2 into umax2
+inline void row_totals(int nx, const double *rho, const double *const *ustar, double *partial,
+                       double &umax2)
+{
+  const double *ux = ustar[0], *uy = ustar[1], *uz = ustar[2];
+  double mass = 0.0, px = 0.0, py = 0.0, pz = 0.0, energy = 0.0, peak = umax2;
+#pragma omp simd reduction(+ : mass, px, py, pz, energy) reduction(max : peak)
+  for (int i = 0; i < nx; i++) {
+    const double uu = ux[i] * ux[i] + uy[i] * uy[i] + uz[i] * uz[i];
+    mass += rho[i];
+    px += rho[i] * ux[i];
+    py += rho[i] * uy[i];
+    pz += rho[i] * uz[i];
+    energy += 0.5 * rho[i] * uu;
+    peak = peak > uu ? peak : uu;
+  }
+  partial[0] += mass;
+  partial[1] += px;
+  partial[2] += py;
+  partial[3] += pz;
+  partial[4] += energy;
+  umax2 = peak;
+}
+
 }    // namespace D3Q19
 }    // namespace LAMMPS_NS
 
