@@ -145,8 +145,10 @@ target_include_directories(mca_plugin PRIVATE src-mca src-lbe-fix)
 target_link_options(mca_plugin PRIVATE "LINKER:-z,nodelete")
 set_target_properties(mca_plugin PROPERTIES PREFIX "" OUTPUT_NAME mcaplugin)
 
+# installed: our library next to the launcher, and the LAMMPS library we linked when it is not
+# in a system folder (a LAMMPS built from source has the same soname as Debian's)
 set_target_properties(lmp_mca lammps_mca PROPERTIES
-  INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+  INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}" INSTALL_RPATH_USE_LINK_PATH TRUE)
 install(TARGETS lmp_mca RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(TARGETS lammps_mca LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS mca_plugin LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/lammps-mca)

@@ -4,6 +4,8 @@
    Cost model of the fused stream-collide step, per node update, in doubles:
    19 population reads + 19 writes + 19 write-allocate reads, density and u* written
    (4 + 4 write-allocate), coupling force read (3): 68 doubles = 544 bytes.
+   The fluid step is timed three times and the fastest counts, as the best of five for the
+   triad: on a shared machine the least disturbed run is the one that measures the code.
    Usage: mpirun -np P lbe_bench [N=128] [steps=20]
 ------------------------------------------------------------------------- */
 
@@ -11,6 +13,7 @@
 #include "lammps.h"
 #include "mca_styles.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <mpi.h>
@@ -57,11 +60,15 @@ int main(int argc, char **argv)
         std::string("mass 1 1.0"), std::string("timestep 1.0"),
         std::string("fix lb all lbe_d3q19 dx 1.0 rho 1.0 nu 0.1"), std::string("run 1")})
     lmp->input->one(line);
-  MPI_Barrier(MPI_COMM_WORLD);
-  const double t0 = MPI_Wtime();
-  lmp->input->one("run " + std::to_string(steps) + " pre no post no");
-  MPI_Barrier(MPI_COMM_WORLD);
-  const double elapsed = MPI_Wtime() - t0;
+  // best of three timed runs, as for the triad below (the same rule on both sides)
+  double elapsed = 1e30;
+  for (int rep = 0; rep < 3; rep++) {
+    MPI_Barrier(MPI_COMM_WORLD);
+    const double t0 = MPI_Wtime();
+    lmp->input->one("run " + std::to_string(steps) + " pre no post no");
+    MPI_Barrier(MPI_COMM_WORLD);
+    elapsed = std::min(elapsed, MPI_Wtime() - t0);
+  }
   delete lmp;
 
   const double bandwidth = triad_bandwidth(MPI_COMM_WORLD);

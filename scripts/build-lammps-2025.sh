@@ -147,7 +147,7 @@ if [ ! -f "$src/.complete" ]; then
   echo "lammps-2025: extracting $(basename "$dsc") (with Debian's patches)"
   rm -rf "$src" "$src.partial"
   mkdir -p "$(dirname "$src")"
-  dpkg-source --no-check -x "$dsc" "$src.partial" >/dev/null
+  dpkg-source --no-check --no-copy -x "$dsc" "$src.partial" >/dev/null
   mv "$src.partial" "$src"
   touch "$src/.complete"
 fi
@@ -156,7 +156,7 @@ grep -q '"4 Feb 2025"' "$src/src/version.h" \
 
 # ---------------------------------------------------------------- 2. configure, build, install
 cmake_opts=(-D CMAKE_BUILD_TYPE=Release -D "CMAKE_INSTALL_PREFIX=$prefix"
-  -D CMAKE_INSTALL_LIBDIR=lib -D BUILD_SHARED_LIBS=on -D BUILD_MPI=on -D BUILD_OMP=off
+  -D CMAKE_INSTALL_LIBDIR=lib -D "CMAKE_INSTALL_RPATH=$prefix/lib" -D BUILD_SHARED_LIBS=on -D BUILD_MPI=on -D BUILD_OMP=off
   -D LAMMPS_SIZES=smallbig
   -D PKG_PLUGIN=on -D PKG_GRANULAR=on -D PKG_BPM=on -D PKG_MOLECULE=on -D PKG_LATBOLTZ=on
   -D PKG_EXTRA-FIX=on -D PKG_EXTRA-COMPUTE=on
@@ -180,6 +180,18 @@ if [ ! -f "$stamp_install" ] || [ ! -x "$prefix/bin/lmp" ]; then
   echo "lammps-2025: built in $((SECONDS - start)) s (log $build.build.log)"
   nice -n 15 cmake --install "$build" >"$build.install.log" 2>&1 \
     || { tail -n 20 "$build.install.log" >&2; exit 1; }
+  # `make install` ships only the ~38 public headers (like Debian's liblammps-dev); styles built
+  # outside LAMMPS (ours, plugins) need the rest: add every src/*.h and the enabled packages'
+  # headers. The public ones are the same files, so nothing installed is replaced by other text.
+  inc="$prefix/include/lammps"
+  for h in "$src"/src/*.h "$src"/src/{PLUGIN,GRANULAR,BPM,LATBOLTZ,MOLECULE,EXTRA-FIX,EXTRA-COMPUTE}/*.h
+  do
+    t="$inc/$(basename "$h")"
+    if [ -e "$t" ] && ! cmp -s "$h" "$t"; then
+      echo "lammps-2025: $t differs from $h (two headers of one name?)" >&2; exit 1
+    fi
+    install -m 644 "$h" "$t"
+  done
   for f in bin/lmp include/lammps/lammps.h include/lammps/atom_vec.h \
     lib/cmake/LAMMPS/LAMMPSConfig.cmake; do
     [ -e "$prefix/$f" ] || { echo "lammps-2025: $prefix/$f missing after install" >&2; exit 1; }
@@ -190,10 +202,14 @@ fi
 
 # ---------------------------------------------------------------- 3. check
 lmp="$prefix/bin/lmp"
-export LD_LIBRARY_PATH="$prefix/lib${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}"
+# Debian 12's LAMMPS 2021 library has the same soname (liblammps.so.0) in /usr/lib: lmp must find
+# ours through its RUNPATH, and so must anything else linked against this prefix.
+lib=$(ldd "$lmp" | awk '$1 ~ /^liblammps\.so/ {print $3}')
+[ "$lib" = "$prefix/lib/liblammps.so.0" ] \
+  || { echo "lammps-2025: $lmp loads '$lib', not $prefix/lib/liblammps.so.0" >&2; exit 1; }
 help=$("$lmp" -h)
 packages_line=$(echo "$help" | sed -n '/^Installed packages:/,/^List of individual style/p' \
-  | sed '1d;$d' | tr -s ' \n' ' ')
+  | sed '1d;$d' | tr -s ' \n' ' ' | sed 's/^ //; s/ $//')
 for pkg in PLUGIN GRANULAR BPM LATBOLTZ MOLECULE EXTRA-FIX EXTRA-COMPUTE; do
   case " $packages_line " in
     *" $pkg "*) ;;

@@ -9,7 +9,7 @@ set -euo pipefail
 
 cache="${LAMMPS_MCA_CACHE:-$HOME/.cache/lammps-mca}"
 packages=(lammps liblammps-dev libopenmpi-dev openmpi-bin libeigen3-dev libgtest-dev googletest
-  cmake g++ make dpkg-dev xz-utils python3-numpy python3-matplotlib)
+  cmake g++ make dpkg-dev xz-utils python3-numpy python3-matplotlib liggghts)
 
 sudo_cmd=()
 if [ "$(id -u)" != 0 ]; then sudo_cmd=(sudo); fi

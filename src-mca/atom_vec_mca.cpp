@@ -29,8 +29,9 @@ using namespace LAMMPS_NS;
 /* ---------------------------------------------------------------------- */
 
 AtomVecMCA::AtomVecMCA(LAMMPS *lmp)
-    : AtomVecSphere(lmp), nbond(nullptr), partner(nullptr), state(nullptr), r0(nullptr),
-      gamma_x(nullptr), gamma_y(nullptr), gamma_z(nullptr), bond_capacity(DEFAULT_MAXBOND)
+    : MCA_ATOMVEC_VIRTUAL_BASE(lmp) AtomVecSphere(lmp), nbond(nullptr), partner(nullptr),
+      state(nullptr), r0(nullptr), gamma_x(nullptr), gamma_y(nullptr), gamma_z(nullptr),
+      bond_capacity(DEFAULT_MAXBOND)
 {
   register_peratom();
 
@@ -72,16 +73,11 @@ void AtomVecMCA::register_peratom()
 void AtomVecMCA::unregister_peratom()
 {
   const void *ours[] = {&nbond, &partner, &state, &r0, &gamma_x, &gamma_y, &gamma_z};
-  int kept = 0;
-  for (int i = 0; i < atom->nperatom; i++) {
-    bool mine = false;
-    for (const void *address : ours) mine = mine || (atom->peratom[i].address == address);
-    if (mine)
-      delete[] atom->peratom[i].name;
-    else
-      atom->peratom[kept++] = atom->peratom[i];
-  }
-  atom->nperatom = kept;
+  MCACompat::remove_peratom_if(atom, [&](const void *address) {
+    for (const void *a : ours)
+      if (a == address) return true;
+    return false;
+  });
 }
 
 /* ----------------------------------------------------------------------
@@ -119,7 +115,7 @@ void AtomVecMCA::process_args(int narg, char **arg)
   // so that write_data never silently drops the bonds.  read_data can only hand sections to
   // fixes that exist before it creates the box; LAMMPS exempts fix property/atom by name from
   // its "fix before box" rule, we lift the rule for this one fix (it does not touch Domain).
-  if (modify->find_fix_by_style("^mca/bonds$") < 0) {
+  if (!MCACompat::first_fix_by_style(lmp, "^mca/bonds$")) {
     const int box_exist = domain->box_exist;
     domain->box_exist = 1;
     modify->add_fix(std::string(FixMCABonds::DEFAULT_ID) + " all mca/bonds");

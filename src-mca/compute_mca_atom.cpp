@@ -51,7 +51,7 @@ void ComputeMCAAtom::compute_peratom()
     memory->create(values, nmax, size_peratom_cols, "mca/atom:values");
     array_atom = values;
   }
-  auto *av = static_cast<AtomVecMCA *>(atom->avec);
+  auto *av = dynamic_cast<AtomVecMCA *>(atom->avec);
   auto *pair = static_cast<PairMCA *>(force->pair);
   for (int i = 0; i < atom->nlocal; i++) {
     double *row = values[i];

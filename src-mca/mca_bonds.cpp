@@ -16,6 +16,7 @@
 #include "error.h"
 #include "force.h"
 #include "group.h"
+#include "mca_compat.h"
 #include "neigh_list.h"
 #include "neigh_request.h"
 #include "neighbor.h"
@@ -151,13 +152,7 @@ void MCABonds::command(int narg, char **arg)
 
 NeighList *MCABonds::build_full_list()
 {
-  int irequest = neighbor->request(this);
-  neighbor->requests[irequest]->pair = 0;
-  neighbor->requests[irequest]->command = 1;
-  neighbor->requests[irequest]->half = 0;
-  neighbor->requests[irequest]->full = 1;
-  neighbor->requests[irequest]->occasional = 1;
-  neighbor->requests[irequest]->command_style = "mca_bonds";
+  const int irequest = MCACompat::request_occasional_full(lmp, this, "mca_bonds");
   lmp->init();
 
   if (domain->triclinic) domain->x2lamda(atom->nlocal);
@@ -169,7 +164,7 @@ NeighList *MCABonds::build_full_list()
   comm->borders();
   if (domain->triclinic) domain->lamda2x(atom->nlocal + atom->nghost);
   neighbor->build(1);
-  NeighList *list = neighbor->lists[irequest];
-  neighbor->build_one(list, 1);
+  NeighList *list = MCACompat::occasional_list(lmp, this, irequest);
+  MCACompat::build_occasional(lmp, list);
   return list;
 }

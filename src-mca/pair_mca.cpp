@@ -21,6 +21,7 @@
 #include "force.h"
 #include "mca_force_terms.h"
 #include "math_const.h"
+#include "mca_compat.h"
 #include "memory.h"
 #include "neigh_list.h"
 #include "neigh_request.h"
@@ -319,12 +320,11 @@ void PairMCA::init_style()
     error->all(FLERR, "pair_style mca requires ghost velocities: use comm_modify vel yes");
 
   // half list, but with newton-off pairing whatever the newton setting (see file header)
-  int irequest = neighbor->request(this, instance_me);
-  neighbor->requests[irequest]->newton = 2;
+  MCACompat::request_half_newton_off(lmp, this, instance_me);
 
   // largest radius and bond r0 per type set the cutoffs
   const int ntypes = atom->ntypes;
-  auto *av = static_cast<AtomVecMCA *>(atom->avec);
+  auto *av = dynamic_cast<AtomVecMCA *>(atom->avec);
   std::vector<double> rad(ntypes + 1, 0.0), r0max(ntypes + 1, 0.0);
   for (int i = 0; i < atom->nlocal; i++) {
     const int t = atom->type[i];
@@ -375,7 +375,7 @@ double PairMCA::init_one(int i, int j)
 
 void PairMCA::check_time_step()
 {
-  auto *av = static_cast<AtomVecMCA *>(atom->avec);
+  auto *av = dynamic_cast<AtomVecMCA *>(atom->avec);
   double rate2 = 0.0;    // largest w^2 of any local automaton
   for (int i = 0; i < atom->nlocal; i++) {
     const int it = atom->type[i];
@@ -424,7 +424,7 @@ void PairMCA::compute(int eflag, int vflag)
   if (update->setupflag) check_time_step();
   grow_peratom();
 
-  auto *av = static_cast<AtomVecMCA *>(atom->avec);
+  auto *av = dynamic_cast<AtomVecMCA *>(atom->avec);
   double **x = atom->x, **v = atom->v, **f = atom->f;
   double **omega = atom->omega, **torque = atom->torque;
   const double *radius = atom->radius;
@@ -515,7 +515,7 @@ void PairMCA::compute(int eflag, int vflag)
       if (eflag_atom) eatom[i] += e;
     }
   }
-  comm->forward_comm_pair(this);
+  MCACompat::forward_comm_pair(comm, this);
 
   // pass 2: forces, torques, histories
   p = 0;
@@ -628,7 +628,7 @@ void PairMCA::compute(int eflag, int vflag)
 
 void PairMCA::check_bonds_seen()
 {
-  auto *av = static_cast<AtomVecMCA *>(atom->avec);
+  auto *av = dynamic_cast<AtomVecMCA *>(atom->avec);
   for (int i = 0; i < atom->nlocal; i++)
     for (int m = 0; m < av->nbond[i]; m++) {
       int &s = av->state[i][m];
@@ -657,7 +657,7 @@ void PairMCA::check_bonds_seen()
 double PairMCA::single(int i, int j, int itype, int jtype, double rsq, double /*factor_coul*/,
                        double /*factor_lj*/, double &fforce)
 {
-  auto *av = static_cast<AtomVecMCA *>(atom->avec);
+  auto *av = dynamic_cast<AtomVecMCA *>(atom->avec);
   const Coeffs &c = param[itype][jtype];
   const double r = sqrt(rsq), radsum = atom->radius[i] + atom->radius[j];
   const int m = (i < atom->nlocal) ? av->find_bond(i, atom->tag[j]) : -1;

@@ -11,6 +11,7 @@
 #include "error.h"
 #include "fix.h"
 #include "fix_mca_bonds.h"
+#include "mca_compat.h"
 #include "modify.h"
 #include "read_data.h"
 #include "utils.h"
@@ -60,16 +61,16 @@ void ReadDataMCA::command(int narg, char **arg)
 
   // the bond section needs the data-file hooks of fix mca/bonds
   std::vector<char *> args(arg, arg + narg);
-  const int ifix = modify->find_fix_by_style("^mca/bonds$");
+  Fix *bonds_fix = MCACompat::first_fix_by_style(lmp, "^mca/bonds$");
   bool named = false;
   for (int i = 1; i + 1 < narg; i++)
-    if (strcmp(arg[i], "fix") == 0 && ifix >= 0 && strcmp(arg[i + 1], modify->fix[ifix]->id) == 0)
+    if (strcmp(arg[i], "fix") == 0 && bonds_fix && strcmp(arg[i + 1], bonds_fix->id) == 0)
       named = true;
-  std::string fix_id = ifix >= 0 ? modify->fix[ifix]->id : "";
+  std::string fix_id = bonds_fix ? bonds_fix->id : "";
   std::string header = FixMCABonds::HEADER_KEYWORD, section = FixMCABonds::SECTION_KEYWORD;
   std::string fix_kw = "fix";
   if (has_bonds && !named) {
-    if (ifix < 0)
+    if (!bonds_fix)
       error->all(FLERR, "read_data {}: file has MCA bonds but fix mca/bonds was deleted", file);
     for (std::string *s : {&fix_kw, &fix_id, &header, &section}) args.push_back(&(*s)[0]);
   }

@@ -101,6 +101,12 @@ if(MCA_PLUGIN_HOST_LMP AND NOT MCA_SANITIZE)
                      -var data data/bonded4.data)
     set_tests_properties(cli.plugin_load.np${np} PROPERTIES PROCESSORS ${np} TIMEOUT 60
                          WORKING_DIRECTORY ${CLI} LABELS "cli;plugin;np${np}")
+    add_test(NAME cli.plugin_lbe.np${np}
+             COMMAND ${CLI}/run_case.sh 0 "^plugin lbe OK" --
+                     ${MPIEXEC_EXECUTABLE} ${MCA_MPIEXEC_FLAGS} -np ${np} ${MCA_PLUGIN_HOST_LMP}
+                     -log none -in plugin_lbe.in -var plugin $<TARGET_FILE:mca_plugin>)
+    set_tests_properties(cli.plugin_lbe.np${np} PROPERTIES PROCESSORS ${np} TIMEOUT 60
+                         WORKING_DIRECTORY ${CLI} LABELS "cli;plugin;np${np}")
   endforeach()
 elseif(NOT MCA_SANITIZE)
   message(STATUS "MCA_PLUGIN_HOST_LMP not set: plugin-load tests skipped")
