@@ -210,3 +210,20 @@ add_test(NAME example.channel
          COMMAND sh -c "MCA_PLOT_ARGS='--check 1e-10' ${CMAKE_SOURCE_DIR}/examples/channel/run.sh $<TARGET_FILE:lmp_mca> -log none -screen none")
 set_tests_properties(example.channel PROPERTIES LABELS "example" TIMEOUT 300
                      WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} ENVIRONMENT "${MCA_TEST_ENV}")
+
+# ---------------------------------------------------------------- cross-checks (issue 6)
+# binary collisions: pair mca vs LAMMPS gran/hooke/history, LIGGGHTS 3.8 and the
+# spring-dashpot / Coulomb solutions (tests/crosscheck/README.md has the parameter mapping)
+find_program(LIGGGHTS_EXECUTABLE liggghts)
+if(LIGGGHTS_EXECUTABLE)
+  foreach(np 1 2)
+    add_test(NAME crosscheck.collisions.np${np}
+             COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/crosscheck/collisions.py
+                     --lmp-mca $<TARGET_FILE:lmp_mca> --liggghts ${LIGGGHTS_EXECUTABLE}
+                     --mpiexec "${MPIEXEC_EXECUTABLE} ${MCA_MPIEXEC_FLAGS_STRING}" --np ${np})
+    set_tests_properties(crosscheck.collisions.np${np} PROPERTIES PROCESSORS ${np} TIMEOUT 120
+                         LABELS "crosscheck;np${np}" ENVIRONMENT "${MCA_TEST_ENV}")
+  endforeach()
+else()
+  message(STATUS "liggghts not found: crosscheck.collisions tests skipped")
+endif()
