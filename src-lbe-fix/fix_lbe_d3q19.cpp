@@ -12,10 +12,13 @@
 
 #include "fix_lbe_d3q19.h"
 
+#include "atom.h"
 #include "comm.h"
 #include "domain.h"
 #include "error.h"
+#include "memory.h"
 #include "lbe_d3q19_lattice.h"
+#include "mca_compat.h"
 #include "update.h"
 #include "utils.h"
 
@@ -102,6 +105,21 @@ FixLbeD3Q19::FixLbeD3Q19(LAMMPS *lmp, int narg, char **arg)
       if (vtk_every < 1) error->all(FLERR, "fix lbe_d3q19: vtk N must be >= 1, got {}", vtk_every);
       vtk_prefix = arg[iarg + 2];
       iarg += 3;
+    } else if (kw == "couple") {
+      if (iarg + 1 >= narg) error->all(FLERR, "fix lbe_d3q19: keyword couple needs none or psm");
+      if (strcmp(arg[iarg + 1], "none") == 0)
+        couple = COUPLE_NONE;
+      else if (strcmp(arg[iarg + 1], "psm") == 0)
+        couple = COUPLE_PSM;
+      else
+        error->all(FLERR, "fix lbe_d3q19: couple must be none or psm, got {}", arg[iarg + 1]);
+      iarg += 2;
+    } else if (kw == "subcells") {
+      if (iarg + 1 >= narg) error->all(FLERR, "fix lbe_d3q19: keyword subcells needs a value");
+      psm_subcells = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
+      if (psm_subcells < 1 || psm_subcells > 32)
+        error->all(FLERR, "fix lbe_d3q19: subcells must be between 1 and 32, got {}", psm_subcells);
+      iarg += 2;
     } else if (kw == "collision") {
       if (iarg + 1 >= narg) error->all(FLERR, "fix lbe_d3q19: keyword collision needs bgk or trt");
       if (strcmp(arg[iarg + 1], "bgk") == 0)
@@ -114,7 +132,7 @@ FixLbeD3Q19::FixLbeD3Q19(LAMMPS *lmp, int narg, char **arg)
     } else {
       error->all(FLERR,
                  "fix lbe_d3q19: unknown keyword '{}' (allowed: dx rho nu nevery force wall "
-                 "collision vtk)",
+                 "collision couple subcells vtk)",
                  kw);
     }
   }
@@ -126,11 +144,25 @@ FixLbeD3Q19::FixLbeD3Q19(LAMMPS *lmp, int narg, char **arg)
                  "xyz"[d], face_names[2 * d], face_names[2 * d + 1]);
 
   vector_flag = 1;
-  size_vector = 6;
+  size_vector = 9;
   global_freq = nevery;
   extvector = 0;
   restart_global = 1;
-  std::fill(totals, totals + 6, 0.0);
+  std::fill(totals, totals + 9, 0.0);
+  if (couple == COUPLE_PSM) {
+    if (!atom->radius_flag || !atom->omega_flag || !atom->torque_flag)
+      error->all(FLERR, "fix lbe_d3q19 couple psm requires atoms with radius, omega and torque "
+                        "(atom_style mca or sphere)");
+    peratom_flag = 1;
+    size_peratom_cols = 6;
+    peratom_freq = 1;
+    comm_reverse = 6;
+    restart_peratom = 1;
+    create_attribute = 1;
+    grow_arrays(atom->nmax);
+    atom->add_callback(Atom::GROW);
+    atom->add_callback(Atom::RESTART);
+  }
 
   // the fluid step is fixed when the fix is defined: populations carry lattice velocities
   dt_fluid = nevery * update->dt;
@@ -146,9 +178,18 @@ FixLbeD3Q19::FixLbeD3Q19(LAMMPS *lmp, int narg, char **arg)
 
 /* ---------------------------------------------------------------------- */
 
+FixLbeD3Q19::~FixLbeD3Q19()
+{
+  if (couple == COUPLE_PSM) {
+    atom->delete_callback(id, Atom::GROW);
+    atom->delete_callback(id, Atom::RESTART);
+  }
+  memory->destroy(hydro);
+}
+
 int FixLbeD3Q19::setmask()
 {
-  return END_OF_STEP;
+  return POST_FORCE;
 }
 
 /* ----------------------------------------------------------------------
@@ -234,6 +275,7 @@ void FixLbeD3Q19::init()
                         "change_box, processors); not supported");
   if (comm->layout == Comm::LAYOUT_TILED)
     error->all(FLERR, "fix lbe_d3q19 requires comm_style brick (not tiled)");
+  if (couple) check_coupling();
   if (comm->me == 0) {
     utils::logmesg(lmp,
                    "fix lbe_d3q19: {} x {} x {} nodes, dx = {}, fluid step = {}, tau = {:.6g} "
@@ -250,20 +292,32 @@ void FixLbeD3Q19::init()
 void FixLbeD3Q19::setup(int /*vflag*/)
 {
   update_totals();
+  if (couple) apply_hydro();
 }
 
 /* ---------------------------------------------------------------------- */
 
-void FixLbeD3Q19::end_of_step()
+// the fluid step uses the positions and (half-step) velocities of this step, the same for
+// owned and ghost automata; its hydrodynamic forces act from this step on
+void FixLbeD3Q19::post_force(int /*vflag*/)
 {
-  step();
+  if (update->ntimestep % nevery == 0) step();
+  if (couple) apply_hydro();
 }
 
 void FixLbeD3Q19::step()
 {
+  if (couple) map_solids();
   exchange_halo();
-  stream_collide();    // also sums the global vector
+  stream_collide();    // also sums the global vector, and the hydrodynamic forces
   std::swap(f, fnew);
+  if (couple) {
+    MCACompat::reverse_comm_fix(comm, this);
+    double local[3] = {0.0, 0.0, 0.0};
+    for (int i = 0; i < atom->nlocal; i++)
+      for (int d = 0; d < 3; d++) local[d] += hydro[i][d];
+    MPI_Allreduce(local, &totals[6], 3, MPI_DOUBLE, MPI_SUM, world);
+  }
   fluid_steps++;
   if (vtk_every && fluid_steps % vtk_every == 0) write_vtk();
   if (totals[5] > 0.1 * std::sqrt(3.0) && comm->me == 0)
@@ -350,6 +404,7 @@ void FixLbeD3Q19::stream_collide()
              wall_x_hi = wall[1] && lo[0] + nx == global_cells[0];
   double partial[5] = {0.0, 0.0, 0.0, 0.0, 0.0}, umax2 = 0.0;
 
+  size_t next_solid = 0;    // solid_nodes are sorted by node, as the rows run
   D3Q19::Row row;
   row.nx = nx;
   row.scratch = buffer + size_t(Q) * nx;
@@ -383,6 +438,7 @@ void FixLbeD3Q19::stream_collide()
       }
       row.rho = &rho_node[node0];
       collide_row_for_cpu(row, accel_lat, force_to_lattice, relax, partial, umax2);
+      if (couple) correct_solid_nodes(row, relax, node0, next_solid);
     }
   reduce_totals(partial, umax2);
 }

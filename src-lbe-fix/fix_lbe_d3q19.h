@@ -12,6 +12,7 @@ FixStyle(lbe_d3q19,FixLbeD3Q19);
 #define LMP_FIX_LBE_D3Q19_H
 
 #include "fix.h"
+#include "lbe_d3q19_lattice.h"
 
 #include <array>
 #include <functional>
@@ -23,18 +24,35 @@ namespace LAMMPS_NS {
 // D3Q19 BGK/TRT lattice Boltzmann fluid on the LAMMPS box (DESIGN.md sec. 2): fluid nodes at
 // cell centres, each rank owning the nodes whose centres lie in its sub-domain; pull streaming
 // fused with collision and Kupershtokh's exact-difference forcing; halfway bounce-back walls on
-// non-periodic box faces.  One fluid step every nevery MD steps.
+// non-periodic box faces.  One fluid step every nevery MD steps, taken in post_force.
+// couple psm: the automata of the fix group are moving solids in partially saturated cells
+// (Noble & Torczynski 1998, fix_lbe_d3q19_psm.cpp); the hydrodynamic force and torque of a
+// fluid step act on them until the next fluid step.
 class FixLbeD3Q19 : public Fix {
  public:
   FixLbeD3Q19(class LAMMPS *, int, char **);
+  ~FixLbeD3Q19() override;
   int setmask() override;
   void init() override;
   void setup(int) override;
-  void end_of_step() override;
+  void post_force(int) override;
   double compute_vector(int) override;
   void write_restart(FILE *) override;
   void restart(char *) override;
   double memory_usage() override;
+
+  // per-atom hydrodynamic force and torque (couple psm): migrate, restart, reverse comm
+  void grow_arrays(int) override;
+  void set_arrays(int) override;
+  void copy_arrays(int, int, int) override;
+  int pack_exchange(int, double *) override;
+  int unpack_exchange(int, double *) override;
+  int pack_restart(int, double *) override;
+  void unpack_restart(int, int) override;
+  int maxsize_restart() override;
+  int size_restart(int) override;
+  int pack_reverse_comm(int, int, double *) override;
+  void unpack_reverse_comm(int, int *, double *) override;
 
   // lattice geometry and the local block of nodes (without halo)
   int global_cells[3];    // nodes per dimension
@@ -48,7 +66,7 @@ class FixLbeD3Q19 : public Fix {
   std::array<double, 3> velocity(int i, int j, int k) const;
   // set every local node to equilibrium at the given density/velocity field (physical units)
   void initialize(const std::function<void(const double *x, double &rho, double *u)> &field);
-  // advance the fluid by one step (what end_of_step does every nevery steps)
+  // advance the fluid by one step (what post_force does every nevery steps)
   void step();
   // per-node external force density (coupling input, physical units force/volume), zero by
   // default; component d of local node m at node_force[d * nodes + m]
@@ -65,9 +83,33 @@ class FixLbeD3Q19 : public Fix {
   int stride[3], ncell;                           // with one halo layer per side
   std::vector<double> f, fnew;                    // populations, SoA: f[q * ncell + cell]
   std::vector<double> rho_node, u_node;    // output fields (lattice units): u_node[d * nodes + m]
-  std::vector<double> row_buffer;          // one row of pulled populations and kernel scratch
+  double totals[9];    // mass, momentum x y z, kinetic energy, Mach, hydrodynamic force x y z
+
+  // couple psm: cells covered by automata, rebuilt every fluid step
+  enum { COUPLE_NONE, COUPLE_PSM };
+  int couple = COUPLE_NONE;
+  int psm_subcells = 6;        // sub-cells per direction for the cell-sphere overlap
+  double **hydro = nullptr;    // per atom (local + ghost): force x y z, torque x y z
+  int hydro_rows = 0;          // rows allocated
+  struct Cover {
+    size_t node;    // local node covered
+    int atom;       // local or ghost index of the automaton
+    double eps;     // volume fraction of the cell inside it
+  };
+  struct SolidNode {
+    size_t node;
+    int first, count;    // its entries in covers
+    double B;            // Noble-Torczynski weight
+    double us[3];        // solid velocity at the node (lattice units)
+  };
+  std::vector<Cover> covers;
+  std::vector<SolidNode> solid_nodes;
+  void map_solids();
+  void correct_solid_nodes(const D3Q19::Row &, D3Q19::Relaxation, size_t node0, size_t &next);
+  void apply_hydro();
+  void check_coupling();
+  std::vector<double> row_buffer;    // one row of pulled populations and kernel scratch
   double sublo_seen[3], subhi_seen[3];
-  double totals[6];    // mass, momentum x y z, kinetic energy, Mach
 
   int cell(int i, int j, int k) const { return (k + 1) * stride[2] + (j + 1) * stride[1] + i + 1; }
   void setup_lattice();

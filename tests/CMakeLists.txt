@@ -174,6 +174,9 @@ mca_add_gtest(test_fix_lbe_d3q19 test_fix_lbe_d3q19.cpp)
 set_tests_properties(test_fix_lbe_d3q19.np1 PROPERTIES FIXTURES_SETUP lbe_vortex)
 set_tests_properties(test_fix_lbe_d3q19.np2 test_fix_lbe_d3q19.np4 PROPERTIES
                      FIXTURES_REQUIRED lbe_vortex)
+mca_add_gtest(test_lbe_psm test_lbe_psm.cpp)
+set_tests_properties(test_lbe_psm.np1 PROPERTIES FIXTURES_SETUP lbe_psm)
+set_tests_properties(test_lbe_psm.np2 test_lbe_psm.np4 PROPERTIES FIXTURES_REQUIRED lbe_psm)
 
 # fix lbe_d3q19: bad input named in the error
 foreach(np 1 2)
@@ -187,8 +190,15 @@ foreach(np 1 2)
       "args|dx 1.0 rho 1.0 nu 0.1 wall zlo wall zhi collision mrt|collision must be bgk or trt, got mrt"
       "args|dx 1.0 nu 0.1 wall zlo wall zhi|dx, rho and nu are required"
       "args|dx 1.0 rho 1.0 nu 0.1 nevery 0 wall zlo wall zhi|nevery must be >= 1, got 0"
-      "dt|0.5|timestep changed since the fix was defined")
+      "dt|0.5|timestep changed since the fix was defined"
+      "args|dx 1.0 rho 1.0 nu 0.1 wall zlo wall zhi couple ibm|couple must be none or psm, got ibm"
+      "args|dx 1.0 rho 1.0 nu 0.1 wall zlo wall zhi couple psm subcells 0|subcells must be between 1 and 32, got 0"
+      "args|dx 1.0 rho 1.0 nu 0.1 wall zlo wall zhi couple psm|couple psm requires atoms with radius, omega and torque")
   mca_add_cli_cases(lbe ${np} lbe_case.in ${cases})
+  mca_add_cli_cases(lbe_psm ${np} lbe_psm_case.in
+      "comm|vel no cutoff 4|couple psm requires ghost velocities: use comm_modify vel yes"
+      "comm|vel yes cutoff 1.5|ghost cutoff 1.5 is less than the largest radius [+] sqrt[(]3[)] dx = 2.73")
+  mca_add_cli_test(lbe_psm_ok ${np} 0 "^lbe psm case OK$" -in lbe_psm_case.in)
   mca_add_cli_test(lbe_ok ${np} 0 "^lbe case OK$" -in lbe_case.in)
 endforeach()
 mca_add_cli_test(lbe_tau_warning 1 0 "WARNING: fix lbe_d3q19: tau = 0.5003 is close to 1/2"

@@ -1,0 +1,272 @@
+/* ----------------------------------------------------------------------
+   fix lbe_d3q19 couple psm: partially saturated cells (Noble & Torczynski 1998)
+   References: the sphere volume for the cell overlaps; momentum bookkeeping of the node
+   correction (exact); drag on a simple cubic array of fixed spheres vs Zick & Homsy (1982);
+   momentum of fluid + automata conserved; the same state on 1, 2 and 4 ranks; restarts.
+------------------------------------------------------------------------- */
+
+#include "mca_test_lammps.h"
+
+#include "atom.h"
+#include "fix_lbe_d3q19.h"
+#include "lbe_psm.h"
+#include "modify.h"
+
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <vector>
+
+using namespace LAMMPS_NS;
+
+namespace {
+constexpr double PI = 3.14159265358979323846;
+std::string num(double value)
+{
+  char buf[32];
+  snprintf(buf, sizeof(buf), "%.17g", value);
+  return buf;
+}
+}    // namespace
+
+/* ----------------------------------------------------------------------
+   the kernels alone
+------------------------------------------------------------------------- */
+
+// the covered fractions of all cells add up to the sphere's volume: the sub-cell rule's error
+// on the cut cells (~1/k each) largely cancels over the surface
+TEST(PsmKernel, CellFractionsAddUpToTheSphereVolume)
+{
+  for (double R : {2.7, 5.3, 8.1}) {
+    const double centre[3] = {0.31, -0.17, 0.44};
+    double sum = 0.0;
+    const int reach = int(R) + 2;
+    for (int i = -reach; i <= reach; i++)
+      for (int j = -reach; j <= reach; j++)
+        for (int k = -reach; k <= reach; k++) {
+          const double d[3] = {i - centre[0], j - centre[1], k - centre[2]};
+          sum += D3Q19::cell_solid_fraction(d, R, 6);
+        }
+    const double volume = 4.0 / 3.0 * PI * R * R * R;
+    EXPECT_NEAR(sum / volume, 1.0, 0.01) << "R = " << R;
+  }
+}
+
+// the node correction keeps the mass and gives the fluid exactly B rho (u_s - u)
+TEST(PsmKernel, CorrectionExchangesMomentumTowardsTheSolid)
+{
+  constexpr int Q = D3Q19::Q;
+  double f[Q], out[Q];
+  const double u0[3] = {0.02, -0.01, 0.03};
+  for (int q = 0; q < Q; q++) {
+    f[q] = D3Q19::equilibrium(q, 1.05, u0) * (1.0 + 0.03 * std::sin(q + 1.0));
+    out[q] = 0.0;
+  }
+  double rho, j[3];
+  D3Q19::moments(f, rho, j);
+  const double us[3] = {-0.01, 0.005, 0.0};
+  double fin_storage[Q][1], out_storage[Q][1];
+  const double *fin[Q];
+  double *fout[Q];
+  for (int q = 0; q < Q; q++) {
+    fin_storage[q][0] = f[q];
+    out_storage[q][0] = out[q];
+    fin[q] = fin_storage[q];
+    fout[q] = out_storage[q];
+  }
+  for (auto relax : {D3Q19::bgk(0.9), D3Q19::trt(0.9, 3.0 / 16.0)}) {
+    for (int q = 0; q < Q; q++) out_storage[q][0] = 0.0;
+    const double B = D3Q19::psm_weight(0.6, 0.9);
+    double momentum[3];
+    D3Q19::psm_correct(fin, fout, 0, relax, B, us, momentum);
+    double mass = 0.0, p[3] = {0.0, 0.0, 0.0};
+    for (int q = 0; q < Q; q++) {
+      mass += out_storage[q][0];
+      for (int d = 0; d < 3; d++) p[d] += D3Q19::c[q][d] * out_storage[q][0];
+    }
+    EXPECT_NEAR(mass, 0.0, 1e-16);
+    for (int d = 0; d < 3; d++) {
+      EXPECT_NEAR(p[d], momentum[d], 1e-17);
+      EXPECT_NEAR(momentum[d], B * (rho * us[d] - j[d]), 1e-16);
+    }
+  }
+  EXPECT_DOUBLE_EQ(D3Q19::psm_weight(0.0, 0.8), 0.0);
+  EXPECT_DOUBLE_EQ(D3Q19::psm_weight(1.0, 0.8), 1.0);
+}
+
+/* ----------------------------------------------------------------------
+   fluid with spheres (atom_style sphere, lattice units: dx = dt = 1, rho = 1)
+------------------------------------------------------------------------- */
+
+class LbePsm : public MCATest::LammpsTest {
+ protected:
+  FixLbeD3Q19 *fluid()
+  {
+    return dynamic_cast<FixLbeD3Q19 *>(lmp->modify->fix[lmp->modify->find_fix("lb")]);
+  }
+
+  // periodic L^3 box, spheres given as (x y z diameter), fix lb with fix_args
+  void make_box(int L, const std::vector<std::array<double, 4>> &spheres,
+                const std::string &fix_args, const std::string &extra = "")
+  {
+    const std::string l = std::to_string(L);
+    commands({"units lj", "atom_style sphere", "atom_modify map array", "boundary p p p", extra,
+              "region box block 0 " + l + " 0 " + l + " 0 " + l, "create_box 1 box",
+              "comm_modify vel yes cutoff " + std::to_string(L / 2.0 - 0.01), "timestep 1.0"});
+    for (const auto &s : spheres)
+      command("create_atoms 1 single " + num(s[0]) + " " + num(s[1]) + " " + num(s[2]) +
+              " units box");
+    for (size_t m = 0; m < spheres.size(); m++)
+      command("set atom " + std::to_string(m + 1) + " diameter " + num(spheres[m][3]) +
+              " density 3.0");
+    command("fix lb all lbe_d3q19 dx 1.0 rho 1.0 " + fix_args);
+  }
+
+  // superficial velocity: mean of u_x over every node of the box
+  double mean_velocity_x()
+  {
+    FixLbeD3Q19 *lb = fluid();
+    double local = 0.0;
+    for (int k = 0; k < lb->n[2]; k++)
+      for (int j = 0; j < lb->n[1]; j++)
+        for (int i = 0; i < lb->n[0]; i++) local += lb->velocity(i, j, k)[0];
+    double sum = 0.0;
+    MPI_Allreduce(&local, &sum, 1, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+    const int *N = lb->global_cells;
+    return sum / (double(N[0]) * N[1] * N[2]);
+  }
+
+  double vector(int i) { return fluid()->compute_vector(i); }
+};
+
+// Zick & Homsy (1982), simple cubic array: K = F / (6 pi mu a U), U the superficial velocity;
+// PSM with a/dx = 6-7.5 and tau = 1: within 10 % (issue 5; measured -7 % at both fractions,
+// the known underestimate of PSM at this resolution)
+TEST_F(LbePsm, DragOnCubicArrayMatchesZickHomsy)
+{
+  if (nprocs > 1) GTEST_SKIP() << "analytic case on one rank (decomposition tested below)";
+  struct Case {
+    double c, K;
+  };
+  const int L = 24;
+  const double g = 1e-6, nu = 1.0 / 6.0;    // tau = 1
+  for (Case cs : {Case{0.064, 2.810}, Case{0.125, 4.292}}) {
+    const double a = L * std::cbrt(3.0 * cs.c / (4.0 * PI));
+    make_box(L, {{L / 2.0, L / 2.0, L / 2.0, 2 * a}},
+             "nu " + num(nu) + " force " + num(g) + " 0 0 couple psm");
+    // the flow relaxes with a time constant of ~350 steps (c = 0.064)
+    command("run 3000 post no");
+    const double U1 = mean_velocity_x();
+    command("run 500 post no");
+    const double U = mean_velocity_x();
+    ASSERT_NEAR(U / U1, 1.0, 1e-3) << "not steady";
+    // steady state: the spheres take all the momentum the body force puts in (rho g V)
+    const double F = vector(6);
+    EXPECT_NEAR(F / (g * L * L * L), 1.0, 0.01);
+    const double K = F / (6.0 * PI * nu * a * U);
+    EXPECT_NEAR(K / cs.K, 1.0, 0.10) << "c = " << cs.c << ": K = " << K;
+    std::printf("[ info ] c = %.3f a = %.2f dx: K = %.3f, Zick & Homsy %.3f (%+.1f %%)\n", cs.c, a,
+                K, cs.K, 100.0 * (K / cs.K - 1.0));
+    command("clear");
+  }
+}
+
+/* ----------------------------------------------------------------------
+   two free spheres moving through fluid at rest in a periodic box
+------------------------------------------------------------------------- */
+
+class LbePsmFree : public LbePsm {
+ protected:
+  void make_free(const std::string &extra = "")
+  {
+    make_box(16, {{4.3, 8.0, 8.1, 6.0}, {12.2, 7.6, 8.0, 5.0}}, "nu 0.1 couple psm", extra);
+    commands({"velocity all set 0.01 0.002 -0.001", "velocity all set 0.004 0 0.003 units box",
+              "group one id 1", "velocity one set 0.012 -0.003 0 units box",
+              "fix move all nve/sphere"});
+  }
+  // momentum of the spheres (x y z), summed over ranks
+  std::array<double, 3> sphere_momentum()
+  {
+    double local[3] = {0.0, 0.0, 0.0};
+    for (int i = 0; i < lmp->atom->nlocal; i++)
+      for (int d = 0; d < 3; d++) local[d] += lmp->atom->rmass[i] * lmp->atom->v[i][d];
+    std::array<double, 3> sum;
+    MPI_Allreduce(local, sum.data(), 3, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+    return sum;
+  }
+  // positions, velocities, spins and hydrodynamic forces of both spheres, by atom ID
+  std::vector<double> sphere_state()
+  {
+    std::vector<double> local(2 * 12, 0.0), all(local.size());
+    Atom *atom = lmp->atom;
+    for (int i = 0; i < atom->nlocal; i++) {
+      double *row = &local[12 * (atom->tag[i] - 1)];
+      for (int d = 0; d < 3; d++) {
+        row[d] = atom->x[i][d];
+        row[3 + d] = atom->v[i][d];
+        row[6 + d] = atom->omega[i][d];
+        row[9 + d] = fluid()->array_atom[i][d];
+      }
+    }
+    MPI_Allreduce(local.data(), all.data(), int(local.size()), MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+    return all;
+  }
+};
+
+// Velocity Verlet with the fluid step in post_force (nevery 1, dt 1): after step s the spheres
+// hold P0 + F_1 + ... + F_{s-1} + F_s / 2, the fluid (the pre-collision momentum the fix
+// reports) P0_fluid - F_1 - ... - F_{s-1}: P_spheres + P_fluid - F_s / 2 = P0 to round-off
+TEST_F(LbePsmFree, MomentumOfFluidAndSpheresIsConserved)
+{
+  make_free();
+  command("run 0 post no");
+  const auto p0 = sphere_momentum();
+  for (int block = 0; block < 4; block++) {
+    command("run 50 post no");
+    const auto ps = sphere_momentum();
+    for (int d = 0; d < 3; d++) {
+      const double total = ps[d] + vector(1 + d) - 0.5 * vector(6 + d);
+      EXPECT_NEAR(total, p0[d], 1e-13 * std::fabs(p0[0])) << "component " << d;
+    }
+  }
+  // and the exchange is not trivial: the fluid carries a good part of the momentum by now
+  EXPECT_GT(vector(1), 0.05 * p0[0]);
+}
+
+TEST_F(LbePsmFree, SameStateOnAnyRankCount)
+{
+  make_free();
+  command("run 200 post no");
+  const auto state = sphere_state();
+  const std::string ref = "lbe_psm_free.reference";
+  if (nprocs == 1) {
+    if (me == 0)
+      std::ofstream(ref, std::ios::binary)
+          .write(reinterpret_cast<const char *>(state.data()), state.size() * sizeof(double));
+  } else {
+    std::ifstream in(ref, std::ios::binary);
+    ASSERT_TRUE(in.good()) << "run the 1-rank case first (ctest fixture lbe_psm)";
+    std::vector<double> expected(state.size());
+    in.read(reinterpret_cast<char *>(expected.data()), expected.size() * sizeof(double));
+    // sums of the same node contributions in another order: round-off only
+    for (size_t m = 0; m < state.size(); m++)
+      EXPECT_NEAR(state[m], expected[m], 1e-12 * (1.0 + std::fabs(expected[m]))) << m;
+  }
+}
+
+TEST_F(LbePsmFree, RestartContinuesBitForBit)
+{
+  const std::string file = scratch("restart");
+  make_free();
+  command("run 100 post no");
+  command("write_restart " + file);
+  command("run 100 post no");
+  const auto continuous = sphere_state();
+  commands({"clear", "read_restart " + file, "comm_modify vel yes cutoff 7.99", "timestep 1.0",
+            "fix lb all lbe_d3q19 dx 1.0 rho 1.0 nu 0.1 couple psm", "fix move all nve/sphere",
+            "run 100 post no"});
+  EXPECT_EQ(sphere_state(), continuous);
+  MPI_Barrier(MPI_COMM_WORLD);
+  if (me == 0) std::remove(file.c_str());
+}
