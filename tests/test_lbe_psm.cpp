@@ -12,6 +12,7 @@
 #include "lbe_psm.h"
 #include "modify.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -269,4 +270,49 @@ TEST_F(LbePsmFree, RestartContinuesBitForBit)
   EXPECT_EQ(sphere_state(), continuous);
   MPI_Barrier(MPI_COMM_WORLD);
   if (me == 0) std::remove(file.c_str());
+}
+
+/* ----------------------------------------------------------------------
+   ten Cate et al. (2002): a sphere (d = 15 mm, rho_s = 1120 kg/m^3) settling from rest in a
+   closed 100 x 100 x 160 mm box of silicone oil; the net weight (rho_s - rho_f) V g acts on
+   the sphere, the fluid carries no body force.  d = 7.5 dx; measured terminal velocities
+   0.060 m/s (E2, Re 4.1) and 0.091 m/s (E3, Re 11.6): the largest settling speed within 10 %
+   (issue 5).  Runs on 2 ranks: the box is split through the sphere's centre, so half of its
+   cells are covered by its ghost copy and reach it by reverse communication.
+------------------------------------------------------------------------- */
+
+TEST_F(LbePsm, SettlingSphereReachesTenCateTerminalVelocity)
+{
+  if (nprocs != 2) GTEST_SKIP() << "runs on 2 ranks";
+  struct Fluid {
+    const char *name;
+    double rho, mu, tau, measured;
+  };
+  for (Fluid fl : {Fluid{"E2", 965, 0.212, 0.7, 0.060}, Fluid{"E3", 962, 0.113, 0.6, 0.091}}) {
+    const double dx = 0.002, nu = fl.mu / fl.rho;
+    const double dt = (fl.tau - 0.5) * dx * dx / (3.0 * nu);
+    const double weight = -(1120.0 - fl.rho) * 4.0 / 3.0 * PI * std::pow(0.0075, 3) * 9.81;
+    commands({"units si", "atom_style sphere", "atom_modify map array", "boundary f f f",
+              "region box block 0 0.1 0 0.1 0 0.16", "create_box 1 box",
+              "create_atoms 1 single 0.05 0.05 0.12 units box",
+              "set atom 1 diameter 0.015 density 1120", "comm_modify vel yes cutoff 0.02",
+              "timestep " + num(dt), "fix weight all addforce 0 0 " + num(weight),
+              "fix move all nve/sphere",
+              "fix lb all lbe_d3q19 dx 0.002 rho " + num(fl.rho) + " nu " + num(nu) +
+                  " couple psm wall xlo wall xhi wall ylo wall yhi wall zlo wall zhi"});
+    const int steps = int(std::lround(0.9 / dt)), chunk = 20;
+    double fastest = 0.0;
+    for (int s = 0; s < steps; s += chunk) {
+      command("run " + std::to_string(chunk) + " post no");
+      double vz = 0.0, sum = 0.0;
+      if (lmp->atom->nlocal) vz = lmp->atom->v[0][2];
+      MPI_Allreduce(&vz, &sum, 1, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+      fastest = std::max(fastest, -sum);
+    }
+    EXPECT_NEAR(fastest / fl.measured, 1.0, 0.10) << fl.name;
+    if (me == 0)
+      std::printf("[ info ] ten Cate %s: %.4f m/s, measured %.3f (%+.1f %%)\n", fl.name, fastest,
+                  fl.measured, 100.0 * (fastest / fl.measured - 1.0));
+    command("clear");
+  }
 }
