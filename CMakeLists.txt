@@ -111,7 +111,8 @@ set(MCA_STYLE_SOURCES
   src-mca/mca_styles.cpp
   src-mca/read_data_mca.cpp
   src-lbe-fix/fix_lbe_d3q19.cpp
-  src-lbe-fix/fix_lbe_d3q19_psm.cpp)
+  src-lbe-fix/fix_lbe_d3q19_psm.cpp
+  src-lbe-fix/fix_lbe_d3q19_drag.cpp)
 
 # compiled once, linked into the shared library and into the plugin
 add_library(mca_objects OBJECT ${MCA_STYLE_SOURCES})

@@ -106,13 +106,16 @@ FixLbeD3Q19::FixLbeD3Q19(LAMMPS *lmp, int narg, char **arg)
       vtk_prefix = arg[iarg + 2];
       iarg += 3;
     } else if (kw == "couple") {
-      if (iarg + 1 >= narg) error->all(FLERR, "fix lbe_d3q19: keyword couple needs none or psm");
+      if (iarg + 1 >= narg)
+        error->all(FLERR, "fix lbe_d3q19: keyword couple needs none, psm or drag");
       if (strcmp(arg[iarg + 1], "none") == 0)
         couple = COUPLE_NONE;
       else if (strcmp(arg[iarg + 1], "psm") == 0)
         couple = COUPLE_PSM;
+      else if (strcmp(arg[iarg + 1], "drag") == 0)
+        couple = COUPLE_DRAG;
       else
-        error->all(FLERR, "fix lbe_d3q19: couple must be none or psm, got {}", arg[iarg + 1]);
+        error->all(FLERR, "fix lbe_d3q19: couple must be none, psm or drag, got {}", arg[iarg + 1]);
       iarg += 2;
     } else if (kw == "subcells") {
       if (iarg + 1 >= narg) error->all(FLERR, "fix lbe_d3q19: keyword subcells needs a value");
@@ -149,14 +152,17 @@ FixLbeD3Q19::FixLbeD3Q19(LAMMPS *lmp, int narg, char **arg)
   extvector = 0;
   restart_global = 1;
   std::fill(totals, totals + 9, 0.0);
-  if (couple == COUPLE_PSM) {
+  if (couple != COUPLE_NONE) {
     if (!atom->radius_flag || !atom->omega_flag || !atom->torque_flag)
-      error->all(FLERR, "fix lbe_d3q19 couple psm requires atoms with radius, omega and torque "
-                        "(atom_style mca or sphere)");
+      error->all(FLERR,
+                 "fix lbe_d3q19 couple {} requires atoms with radius, omega and torque "
+                 "(atom_style mca or sphere)",
+                 couple == COUPLE_PSM ? "psm" : "drag");
     peratom_flag = 1;
     size_peratom_cols = 6;
     peratom_freq = 1;
     comm_reverse = 6;
+    comm_forward = 1;
     restart_peratom = 1;
     create_attribute = 1;
     grow_arrays(atom->nmax);
@@ -180,7 +186,7 @@ FixLbeD3Q19::FixLbeD3Q19(LAMMPS *lmp, int narg, char **arg)
 
 FixLbeD3Q19::~FixLbeD3Q19()
 {
-  if (couple == COUPLE_PSM) {
+  if (couple != COUPLE_NONE) {
     atom->delete_callback(id, Atom::GROW);
     atom->delete_callback(id, Atom::RESTART);
   }
@@ -275,7 +281,6 @@ void FixLbeD3Q19::init()
                         "change_box, processors); not supported");
   if (comm->layout == Comm::LAYOUT_TILED)
     error->all(FLERR, "fix lbe_d3q19 requires comm_style brick (not tiled)");
-  if (couple) check_coupling();
   if (comm->me == 0) {
     utils::logmesg(lmp,
                    "fix lbe_d3q19: {} x {} x {} nodes, dx = {}, fluid step = {}, tau = {:.6g} "
@@ -291,6 +296,7 @@ void FixLbeD3Q19::init()
 
 void FixLbeD3Q19::setup(int /*vflag*/)
 {
+  if (couple) check_coupling();    // here: the neighbor cutoffs are set after fix init()
   update_totals();
   if (couple) apply_hydro();
 }
@@ -307,12 +313,17 @@ void FixLbeD3Q19::post_force(int /*vflag*/)
 
 void FixLbeD3Q19::step()
 {
-  if (couple) map_solids();
+  if (couple == COUPLE_PSM) map_solids();
+  if (couple == COUPLE_DRAG) couple_drag_setup();
   exchange_halo();
   stream_collide();    // also sums the global vector, and the hydrodynamic forces
   std::swap(f, fnew);
+  if (couple == COUPLE_DRAG) couple_drag_forces();
   if (couple) {
-    MCACompat::reverse_comm_fix(comm, this);
+    if (couple == COUPLE_PSM) {
+      comm_stage = STAGE_HYDRO;
+      MCACompat::reverse_comm_fix(comm, this);
+    }
     double local[3] = {0.0, 0.0, 0.0};
     for (int i = 0; i < atom->nlocal; i++)
       for (int d = 0; d < 3; d++) local[d] += hydro[i][d];
@@ -437,8 +448,15 @@ void FixLbeD3Q19::stream_collide()
         row.ustar[d] = &u_node[d * nodes + node0];
       }
       row.rho = &rho_node[node0];
+      if (couple == COUPLE_DRAG) {
+        row.beta = &drag_beta[node0];
+        for (int d = 0; d < 3; d++) {
+          row.vbar[d] = &drag_vbar[d * nodes + node0];
+          row.drag[d] = &drag_out[d * nodes + node0];
+        }
+      }
       collide_row_for_cpu(row, accel_lat, force_to_lattice, relax, partial, umax2);
-      if (couple) correct_solid_nodes(row, relax, node0, next_solid);
+      if (couple == COUPLE_PSM) correct_solid_nodes(row, relax, node0, next_solid);
     }
   reduce_totals(partial, umax2);
 }

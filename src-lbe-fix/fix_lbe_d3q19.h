@@ -52,6 +52,8 @@ class FixLbeD3Q19 : public Fix {
   int maxsize_restart() override;
   int size_restart(int) override;
   int pack_reverse_comm(int, int, double *) override;
+  int pack_forward_comm(int, int *, double *, int, int *) override;
+  void unpack_forward_comm(int, int, double *) override;
   void unpack_reverse_comm(int, int *, double *) override;
 
   // lattice geometry and the local block of nodes (without halo)
@@ -86,7 +88,8 @@ class FixLbeD3Q19 : public Fix {
   double totals[9];    // mass, momentum x y z, kinetic energy, Mach, hydrodynamic force x y z
 
   // couple psm: cells covered by automata, rebuilt every fluid step
-  enum { COUPLE_NONE, COUPLE_PSM };
+  enum { COUPLE_NONE, COUPLE_PSM, COUPLE_DRAG };
+  static constexpr double POROSITY_MIN = 0.1;    // drag law porosity floor
   int couple = COUPLE_NONE;
   int psm_subcells = 6;        // sub-cells per direction for the cell-sphere overlap
   double **hydro = nullptr;    // per atom (local + ghost): force x y z, torque x y z
@@ -108,6 +111,16 @@ class FixLbeD3Q19 : public Fix {
   void correct_solid_nodes(const D3Q19::Row &, D3Q19::Relaxation, size_t node0, size_t &next);
   void apply_hydro();
   void check_coupling();
+  // couple drag (fix_lbe_d3q19_drag.cpp)
+  std::vector<double> drag_cv;                           // C V_p per atom (local + ghost)
+  std::vector<double> drag_eps, drag_cv_sum;             // per owned node
+  std::vector<double> drag_beta, drag_vbar, drag_out;    // per owned node (kernel in/out)
+  void couple_drag_setup();
+  void couple_drag_forces();
+  void drag_stencil(int i, long *nodes, double *weights) const;
+  // what the per-atom communication carries
+  enum { STAGE_HYDRO, STAGE_INTERPOLATE, STAGE_DRAG_COEFFICIENT };
+  int comm_stage = STAGE_HYDRO;
   std::vector<double> row_buffer;    // one row of pulled populations and kernel scratch
   double sublo_seen[3], subhi_seen[3];
 

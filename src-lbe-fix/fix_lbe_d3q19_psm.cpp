@@ -21,6 +21,7 @@
 #include "error.h"
 #include "lbe_psm.h"
 #include "memory.h"
+#include "neighbor.h"
 
 #include <algorithm>
 #include <cmath>
@@ -28,24 +29,38 @@
 using namespace LAMMPS_NS;
 
 /* ----------------------------------------------------------------------
-   init checks: every cell an automaton covers must be reachable through its ghost copies
+   checks at setup (the neighbor cutoffs are known only then): every node an automaton
+   touches must be reachable through its ghost copies
 ------------------------------------------------------------------------- */
 
 void FixLbeD3Q19::check_coupling()
 {
+  const char *mode = couple == COUPLE_PSM ? "psm" : "drag";
   if (!comm->ghost_velocity)
-    error->all(FLERR,
-               "fix lbe_d3q19 couple psm requires ghost velocities: use comm_modify vel yes");
+    error->all(FLERR, "fix lbe_d3q19 couple {} requires ghost velocities: use comm_modify vel yes",
+               mode);
+  if (couple == COUPLE_DRAG) {
+    // the 8 nodes around an automaton lie within sqrt(3) dx of it
+    const double needed = std::sqrt(3.0) * dx + 0.5 * neighbor->skin;
+    if (comm->get_comm_cutoff() < needed)
+      error->all(FLERR,
+                 "fix lbe_d3q19 couple drag: ghost cutoff {} is less than sqrt(3) dx + skin/2 = "
+                 "{}; use comm_modify cutoff {}",
+                 comm->get_comm_cutoff(), needed, needed);
+    return;
+  }
   double rmax = 0.0;
   for (int i = 0; i < atom->nlocal; i++)
     if (atom->mask[i] & groupbit) rmax = std::max(rmax, atom->radius[i]);
   double global_rmax = 0.0;
   MPI_Allreduce(&rmax, &global_rmax, 1, MPI_DOUBLE, MPI_MAX, world);
-  const double needed = global_rmax + std::sqrt(3.0) * dx;
+  // a cell an automaton covers lies within R + sqrt(3)/2 dx of its centre; atoms move up to
+  // half the skin between reneighborings
+  const double needed = global_rmax + std::sqrt(3.0) * dx + 0.5 * neighbor->skin;
   if (comm->get_comm_cutoff() < needed)
     error->all(FLERR,
                "fix lbe_d3q19 couple psm: ghost cutoff {} is less than the largest radius + "
-               "sqrt(3) dx = {}; use comm_modify cutoff {}",
+               "sqrt(3) dx + skin/2 = {}; use comm_modify cutoff {}",
                comm->get_comm_cutoff(), needed, needed);
 }
 
@@ -173,19 +188,36 @@ void FixLbeD3Q19::apply_hydro()
    per-atom hydrodynamic force and torque: ghosts to owners, migration, restart
 ------------------------------------------------------------------------- */
 
+// reverse: ghost partial sums into their owners; hydro holds force and torque (STAGE_HYDRO)
+// or, for couple drag, the interpolation sums eps, u x y z (STAGE_INTERPOLATE)
 int FixLbeD3Q19::pack_reverse_comm(int count, int first, double *buf)
 {
+  const int width = comm_stage == STAGE_INTERPOLATE ? 4 : 6;
   int m = 0;
   for (int i = first; i < first + count; i++)
-    for (int d = 0; d < 6; d++) buf[m++] = hydro[i][d];
+    for (int d = 0; d < width; d++) buf[m++] = hydro[i][d];
   return m;
 }
 
 void FixLbeD3Q19::unpack_reverse_comm(int count, int *list, double *buf)
 {
+  const int width = comm_stage == STAGE_INTERPOLATE ? 4 : 6;
   int m = 0;
   for (int k = 0; k < count; k++)
-    for (int d = 0; d < 6; d++) hydro[list[k]][d] += buf[m++];
+    for (int d = 0; d < width; d++) hydro[list[k]][d] += buf[m++];
+}
+
+// forward (couple drag): each automaton's drag coefficient C V_p to its ghost copies
+int FixLbeD3Q19::pack_forward_comm(int count, int *list, double *buf, int /*pbc_flag*/,
+                                   int * /*pbc*/)
+{
+  for (int k = 0; k < count; k++) buf[k] = drag_cv[list[k]];
+  return count;
+}
+
+void FixLbeD3Q19::unpack_forward_comm(int count, int first, double *buf)
+{
+  for (int k = 0; k < count; k++) drag_cv[first + k] = buf[k];
 }
 
 void FixLbeD3Q19::grow_arrays(int nmax)

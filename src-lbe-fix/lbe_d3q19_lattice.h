@@ -148,6 +148,12 @@ struct Row {
   double *rho;               // out: density
   double *ustar[3];          // out: half-step velocity u* = (j + F/2) / rho
   double *scratch;           // at least 8 * nx doubles
+  // optional implicit drag towards a solid velocity (unresolved coupling), null if none:
+  // F_d = -beta (u* - vbar), beta = drag coefficient per volume * dt / rho0 per node, solved
+  // with u* itself: F_d = -beta (u + F/(2 rho) - vbar) / (1 + beta / (2 rho))
+  const double *beta = nullptr;
+  const double *vbar[3] = {nullptr, nullptr, nullptr};
+  double *drag[3] = {nullptr, nullptr, nullptr};    // out: F_d
 };
 
 // accel: body acceleration (lattice units), so that F = rho * accel + force_scale * force
@@ -181,12 +187,26 @@ inline void collide_row(const Row &row, const double *accel, double force_scale,
 
   // velocities u = j / rho and v = u + F / rho, u* = u + F / (2 rho)
   const double *fx = row.force[0], *fy = row.force[1], *fz = row.force[2];
+  const double *beta = row.beta, *vbx = row.vbar[0], *vby = row.vbar[1], *vbz = row.vbar[2];
+  double *dgx = row.drag[0], *dgy = row.drag[1], *dgz = row.drag[2];
   LBE_VECTOR_LOOP
   for (int i = 0; i < nx; i++) {
     const double inv = 1.0 / rho[i];
-    const double dux = accel[0] + force_scale * fx[i] * inv;
-    const double duy = accel[1] + force_scale * fy[i] * inv;
-    const double duz = accel[2] + force_scale * fz[i] * inv;
+    double dux = accel[0] + force_scale * fx[i] * inv;
+    double duy = accel[1] + force_scale * fy[i] * inv;
+    double duz = accel[2] + force_scale * fz[i] * inv;
+    if (beta) {
+      const double implicit = beta[i] / (1.0 + 0.5 * beta[i] * inv);
+      const double fdx = -implicit * (jx[i] * inv + 0.5 * dux - vbx[i]);
+      const double fdy = -implicit * (jy[i] * inv + 0.5 * duy - vby[i]);
+      const double fdz = -implicit * (jz[i] * inv + 0.5 * duz - vbz[i]);
+      dgx[i] = fdx;
+      dgy[i] = fdy;
+      dgz[i] = fdz;
+      dux += fdx * inv;
+      duy += fdy * inv;
+      duz += fdz * inv;
+    }
     ux[i] = jx[i] * inv;
     uy[i] = jy[i] * inv;
     uz[i] = jz[i] * inv;

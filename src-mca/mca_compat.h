@@ -110,6 +110,17 @@ inline void reverse_comm_fix(Comm *comm, Fix *fix)
 #endif
 }
 
+// forward communication of a fix's per-atom data (owners to ghost copies)
+// (2021: Comm::forward_comm_fix(Fix *); 2025: overloaded Comm::forward_comm(Fix *, int size = 0))
+inline void forward_comm_fix(Comm *comm, Fix *fix)
+{
+#if MCA_LAMMPS_NEW_API
+  comm->forward_comm(fix);
+#else
+  comm->forward_comm_fix(fix);
+#endif
+}
+
 // half list with newton-off pairing whatever the newton setting, for a pair style
 // (2021: request() + requests[i]->newton = 2; 2025: add_request(pair, NeighConst::REQ_NEWTON_OFF))
 inline void request_half_newton_off(LAMMPS *lmp, Pair *pair, int instance_me)

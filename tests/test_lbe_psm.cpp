@@ -17,6 +17,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <functional>
 #include <vector>
 
 using namespace LAMMPS_NS;
@@ -314,5 +315,142 @@ TEST_F(LbePsm, SettlingSphereReachesTenCateTerminalVelocity)
       std::printf("[ info ] ten Cate %s: %.4f m/s, measured %.3f (%+.1f %%)\n", fl.name, fastest,
                   fl.measured, 100.0 * (fastest / fl.measured - 1.0));
     command("clear");
+  }
+}
+
+/* ----------------------------------------------------------------------
+   couple drag: automata smaller than a cell (d = 0.6 dx), random positions, no pair style
+------------------------------------------------------------------------- */
+
+class LbeDragCoupling : public LbePsm {
+ protected:
+  // n_spheres of diameter d at reproducible random positions in a periodic L^3 box
+  void make_cloud(int L, int n_spheres, double d, const std::string &fix_args, double density = 3.0)
+  {
+    const std::string l = std::to_string(L);
+    commands({"units lj", "atom_style sphere", "atom_modify map array", "boundary p p p",
+              "region box block 0 " + l + " 0 " + l + " 0 " + l, "create_box 1 box",
+              "create_atoms 1 random " + std::to_string(n_spheres) + " 4821 NULL",
+              "set type 1 diameter " + num(d), "set type 1 density " + num(density),
+              "comm_modify vel yes cutoff 2.0", "timestep 1.0",
+              "fix lb all lbe_d3q19 dx 1.0 rho 1.0 " + fix_args});
+  }
+  std::array<double, 3> sphere_momentum()
+  {
+    double local[3] = {0.0, 0.0, 0.0};
+    for (int i = 0; i < lmp->atom->nlocal; i++)
+      for (int d = 0; d < 3; d++) local[d] += lmp->atom->rmass[i] * lmp->atom->v[i][d];
+    std::array<double, 3> sum;
+    MPI_Allreduce(local, sum.data(), 3, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+    return sum;
+  }
+};
+
+// exact-difference forcing of the drag: the reported fluid momentum (u*: pre-collision + F/2)
+// plus that of the automata (Verlet: + F/2 of the current step) is constant.  Density 50: the
+// automata's response time m / (3 pi mu d) = 10 fluid steps (the drag on them is explicit)
+TEST_F(LbeDragCoupling, MomentumOfFluidAndAutomataIsConserved)
+{
+  make_cloud(8, 60, 0.6, "nu 0.1 couple drag", 50.0);
+  commands({"velocity all create 1e-3 8812 mom no loop geom", "fix move all nve/sphere",
+            "run 0 post no"});
+  const auto p0 = sphere_momentum();
+  const double scale = std::fabs(p0[0]) + std::fabs(p0[1]) + std::fabs(p0[2]);
+  for (int block = 0; block < 4; block++) {
+    command("run 50 post no");
+    const auto ps = sphere_momentum();
+    for (int d = 0; d < 3; d++)
+      EXPECT_NEAR(ps[d] + vector(1 + d), p0[d], 1e-13 * scale) << "component " << d;
+  }
+  const auto ps = sphere_momentum();
+  EXPECT_LT(std::fabs(ps[0]), 0.9 * std::fabs(p0[0])) << "no momentum went to the fluid";
+}
+
+// Darcy flow through a fixed bed (low Reynolds number): automata on a simple cubic lattice of
+// spacing L/m with random displacements of up to 0.1 dx (uniform porosity on the lattice
+// scale, as in a packing; fully random positions add Poisson porosity fluctuations).  The
+// drag law is Ergun's, so the permeability mu U / (rho g) from the superficial velocity U must
+// be Ergun's eps^3 d^2 / (150 (1 - eps)^2) within 5 % (trilinear porosity of the jittered bed)
+// and within 25 % of Kozeny-Carman's eps^3 d^2 / (180 (1 - eps)^2) (Ergun is 1.2 x KC)
+TEST_F(LbeDragCoupling, DarcyPermeabilityOfAFixedBed)
+{
+  if (nprocs > 1) GTEST_SKIP() << "analytic case on one rank";
+  const int L = 8;
+  const double d = 0.6, nu = 0.1, g = 1e-7;
+  for (int m : {14, 13}) {
+    const double a = double(L) / m;
+    const std::string l = std::to_string(L);
+    commands({"units lj", "atom_style sphere", "atom_modify map array", "boundary p p p",
+              "lattice sc " + num(1.0 / (a * a * a)),
+              "region box block 0 " + l + " 0 " + l + " 0 " + l + " units box", "create_box 1 box",
+              "create_atoms 1 box",
+              "displace_atoms all random 0.1 0.1 0.1 "
+              "9132 units box",
+              "set type 1 diameter " + num(d), "set type 1 density 3.0",
+              "comm_modify vel yes cutoff 2.0", "timestep 1.0",
+              "fix lb all lbe_d3q19 dx 1.0 rho 1.0 nu " + num(nu) + " force " + num(g) +
+                  " 0 0 couple drag"});
+    const double eps = 1.0 - double(m) * m * m * (PI / 6.0 * d * d * d) / (L * L * L);
+    command("run 400 post no");
+    // superficial velocity: porosity times the mean interstitial velocity u*
+    const double U = eps * mean_velocity_x();
+    const double k = nu * U / g;    // mu U / (rho g) with rho = 1
+    const double ergun = eps * eps * eps * d * d / (150.0 * (1.0 - eps) * (1.0 - eps));
+    const double kozeny = ergun * 150.0 / 180.0;
+    EXPECT_NEAR(k / ergun, 1.0, 0.05) << "eps = " << eps;
+    EXPECT_NEAR(k / kozeny, 1.0, 0.25) << "eps = " << eps;
+    // steady: the bed takes all the momentum the body force gives the fluid's volume fraction
+    EXPECT_NEAR(vector(6) / (eps * g * L * L * L), 1.0, 1e-3);
+    std::printf("[ info ] drag, eps = %.3f: k = %.4g, Ergun %.4g (%+.1f %%), Kozeny-Carman %.4g "
+                "(%+.1f %%)\n",
+                eps, k, ergun, 100 * (k / ergun - 1), kozeny, 100 * (k / kozeny - 1));
+    command("clear");
+  }
+}
+
+// positions, velocities and hydrodynamic forces of the cloud after 100 steps are the same on
+// 1, 2 and 4 ranks (node halos exchanged forward and in reverse); create_atoms random gives
+// the same positions on any rank count but numbers them differently, so atoms are compared
+// in the order of their initial positions
+TEST_F(LbeDragCoupling, SameStateOnAnyRankCount)
+{
+  make_cloud(8, 60, 0.6, "nu 0.1 force 1e-5 0 0 couple drag", 50.0);
+  Atom *atom = lmp->atom;
+  auto by_id = [&](int width, const std::function<void(int, double *)> &fill) {
+    std::vector<double> local(60 * width, 0.0), all(local.size());
+    for (int i = 0; i < atom->nlocal; i++) fill(i, &local[width * (atom->tag[i] - 1)]);
+    MPI_Allreduce(local.data(), all.data(), int(all.size()), MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+    return all;
+  };
+  const auto x0 = by_id(3, [&](int i, double *row) {
+    for (int d = 0; d < 3; d++) row[d] = atom->x[i][d];
+  });
+  std::vector<int> order(60);
+  for (int m = 0; m < 60; m++) order[m] = m;
+  std::sort(order.begin(), order.end(), [&](int a, int b) {
+    return std::lexicographical_compare(&x0[3 * a], &x0[3 * a + 3], &x0[3 * b], &x0[3 * b + 3]);
+  });
+  commands({"velocity all set 0.001 -0.002 0.0005", "fix move all nve/sphere", "run 100 post no"});
+  const auto by_tag = by_id(9, [&](int i, double *row) {
+    for (int d = 0; d < 3; d++) {
+      row[d] = atom->x[i][d];
+      row[3 + d] = atom->v[i][d];
+      row[6 + d] = fluid()->array_atom[i][d];
+    }
+  });
+  std::vector<double> state;
+  for (int m : order) state.insert(state.end(), &by_tag[9 * m], &by_tag[9 * m + 9]);
+  const std::string ref = "lbe_drag_cloud.reference";
+  if (nprocs == 1) {
+    if (me == 0)
+      std::ofstream(ref, std::ios::binary)
+          .write(reinterpret_cast<const char *>(state.data()), state.size() * sizeof(double));
+  } else {
+    std::ifstream in(ref, std::ios::binary);
+    ASSERT_TRUE(in.good()) << "run the 1-rank case first (ctest fixture lbe_psm)";
+    std::vector<double> expected(state.size());
+    in.read(reinterpret_cast<char *>(expected.data()), expected.size() * sizeof(double));
+    for (size_t m = 0; m < state.size(); m++)
+      EXPECT_NEAR(state[m], expected[m], 1e-12 * (1.0 + std::fabs(expected[m]))) << m;
   }
 }

@@ -1,0 +1,166 @@
+/* ----------------------------------------------------------------------
+   lammps-mca: fix lbe_d3q19, couple drag
+   Unresolved coupling for automata smaller than a lattice cell, each spread onto the 8 nodes
+   around it with trilinear weights w.  Every rank works on the nodes it owns, with all copies
+   (owned and ghost, periodic images included) of the automata near them, so that results do
+   not depend on the rank count; per-atom partial sums go to the owners by reverse
+   communication.  Every fluid step:
+     1. porosity eps = 1 - sum w V_p / dx^3 on the owned nodes;
+     2. eps and u* (last fluid step) interpolated to each automaton (partial sums reversed),
+        and its drag coefficient C V_p from the drag law (lbe_drag.h: F = C V_p (u - v)),
+        forward-communicated to its ghost copies;
+     3. each node collects beta = sum w C V_p / dx^3 and the beta-weighted solid velocity
+        vbar; the collision applies the drag -beta (u* - vbar) implicitly
+        (lbe_d3q19_lattice.h), so dense packings (beta dt >> rho) stay stable;
+     4. the drag each node applied is shared by its automata in proportion to w C V_p
+        (partial sums reversed): the automata receive exactly the momentum the fluid lost.
+   The fluid's body force acts on its volume fraction: node_force = (eps - 1) rho0 g.
+------------------------------------------------------------------------- */
+
+#include "fix_lbe_d3q19.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "domain.h"
+#include "lbe_drag.h"
+#include "mca_compat.h"
+
+#include <algorithm>
+#include <cmath>
+
+using namespace LAMMPS_NS;
+
+namespace {
+constexpr double PI = 3.14159265358979323846;
+}
+
+/* ----------------------------------------------------------------------
+   the 8 nodes around atom i (owned or ghost) and their weights: local node indices, -1 for
+   nodes this rank does not own
+------------------------------------------------------------------------- */
+
+void FixLbeD3Q19::drag_stencil(int i, long *nodes, double *weights) const
+{
+  LbeDrag::Stencil1 st[3];
+  for (int d = 0; d < 3; d++)
+    st[d] = LbeDrag::stencil1((atom->x[i][d] - domain->boxlo[d]) / dx, domain->periodicity[d],
+                              global_cells[d]);
+  int m = 0;
+  for (int c = 0; c < 2; c++)
+    for (int b = 0; b < 2; b++)
+      for (int a = 0; a < 2; a++, m++) {
+        const int l[3] = {st[0].g[a] - lo[0], st[1].g[b] - lo[1], st[2].g[c] - lo[2]};
+        const bool mine =
+            l[0] >= 0 && l[0] < n[0] && l[1] >= 0 && l[1] < n[1] && l[2] >= 0 && l[2] < n[2];
+        nodes[m] = mine ? long((size_t(l[2]) * n[1] + l[1]) * n[0] + l[0]) : -1;
+        weights[m] = st[0].w[a] * st[1].w[b] * st[2].w[c];
+      }
+}
+
+/* ----------------------------------------------------------------------
+   before the collision: porosity, drag coefficients, and the per-node beta and vbar
+------------------------------------------------------------------------- */
+
+void FixLbeD3Q19::couple_drag_setup()
+{
+  const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
+  const size_t nodes = rho_node.size();
+  const double cell_volume = dx * dx * dx, speed = dx / dt_fluid;
+  int *mask = atom->mask;
+  double **v = atom->v;
+  long stencil[8];
+  double weights[8];
+
+  // 1. porosity of the owned nodes
+  std::vector<double> solid(nodes, 0.0);
+  for (int i = 0; i < nall; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    const double volume = 4.0 / 3.0 * PI * std::pow(atom->radius[i], 3);
+    drag_stencil(i, stencil, weights);
+    for (int m = 0; m < 8; m++)
+      if (stencil[m] >= 0) solid[stencil[m]] += weights[m] * volume;
+  }
+  drag_eps.resize(nodes);
+  for (size_t node = 0; node < nodes; node++)
+    drag_eps[node] = std::max(1.0 - solid[node] / cell_volume, 0.0);
+
+  // 2. eps and u* at each automaton: partial sums over this rank's nodes, then to the owners
+  for (int i = 0; i < nall; i++)
+    for (int d = 0; d < 6; d++) hydro[i][d] = 0.0;
+  for (int i = 0; i < nall; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    drag_stencil(i, stencil, weights);
+    for (int m = 0; m < 8; m++) {
+      if (stencil[m] < 0) continue;
+      hydro[i][0] += weights[m] * drag_eps[stencil[m]];
+      for (int d = 0; d < 3; d++)
+        hydro[i][1 + d] += weights[m] * u_node[d * nodes + stencil[m]] * speed;
+    }
+  }
+  comm_stage = STAGE_INTERPOLATE;
+  MCACompat::reverse_comm_fix(comm, this);
+  const double mu = rho0 * nu;
+  drag_cv.assign(atom->nmax, 0.0);
+  for (int i = 0; i < nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    const double eps = std::min(std::max(hydro[i][0], POROSITY_MIN), 1.0);
+    double w2 = 0.0;
+    for (int d = 0; d < 3; d++) w2 += (hydro[i][1 + d] - v[i][d]) * (hydro[i][1 + d] - v[i][d]);
+    const double d_p = 2.0 * atom->radius[i];
+    drag_cv[i] = LbeDrag::gidaspow_coefficient(eps, rho0, mu, d_p, std::sqrt(w2)) * PI / 6.0 * d_p *
+                 d_p * d_p;
+  }
+  comm_stage = STAGE_DRAG_COEFFICIENT;
+  MCACompat::forward_comm_fix(comm, this);
+
+  // 3. per owned node: beta dt / rho0 and vbar (lattice units); body force on the fluid part
+  std::vector<double> cv_sum(nodes, 0.0), cv_v(3 * nodes, 0.0);
+  for (int i = 0; i < nall; i++) {
+    if (!(mask[i] & groupbit) || drag_cv[i] == 0.0) continue;
+    drag_stencil(i, stencil, weights);
+    for (int m = 0; m < 8; m++) {
+      if (stencil[m] < 0) continue;
+      const double share = weights[m] * drag_cv[i];
+      cv_sum[stencil[m]] += share;
+      for (int d = 0; d < 3; d++) cv_v[d * nodes + stencil[m]] += share * v[i][d];
+    }
+  }
+  drag_beta.assign(nodes, 0.0);
+  drag_vbar.assign(3 * nodes, 0.0);
+  drag_out.assign(3 * nodes, 0.0);
+  for (size_t node = 0; node < nodes; node++) {
+    drag_beta[node] = cv_sum[node] / cell_volume * dt_fluid / rho0;
+    for (int d = 0; d < 3; d++) {
+      if (cv_sum[node] > 0.0)
+        drag_vbar[d * nodes + node] = cv_v[d * nodes + node] / cv_sum[node] / speed;
+      node_force[d * nodes + node] = (drag_eps[node] - 1.0) * rho0 * body_accel[d];
+    }
+  }
+  drag_cv_sum.swap(cv_sum);
+}
+
+/* ----------------------------------------------------------------------
+   after the collision: each automaton's share of the drag its nodes applied (force from
+   lattice units: rho0 dx^4 / dt_f^2), partial sums reversed to the owners
+------------------------------------------------------------------------- */
+
+void FixLbeD3Q19::couple_drag_forces()
+{
+  const int nall = atom->nlocal + atom->nghost;
+  const size_t nodes = rho_node.size();
+  const double force_scale = rho0 * dx * dx * dx * dx / (dt_fluid * dt_fluid);
+  long stencil[8];
+  double weights[8];
+  for (int i = 0; i < nall; i++) {
+    for (int d = 0; d < 6; d++) hydro[i][d] = 0.0;
+    if (!(atom->mask[i] & groupbit) || drag_cv[i] == 0.0) continue;
+    drag_stencil(i, stencil, weights);
+    for (int m = 0; m < 8; m++) {
+      if (stencil[m] < 0 || drag_cv_sum[stencil[m]] <= 0.0) continue;
+      const double share = -force_scale * weights[m] * drag_cv[i] / drag_cv_sum[stencil[m]];
+      for (int d = 0; d < 3; d++) hydro[i][d] += share * drag_out[d * nodes + stencil[m]];
+    }
+  }
+  comm_stage = STAGE_HYDRO;
+  MCACompat::reverse_comm_fix(comm, this);
+}
