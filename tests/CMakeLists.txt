@@ -238,6 +238,17 @@ if(LIGGGHTS_EXECUTABLE)
     set_tests_properties(crosscheck.collisions.np${np} PROPERTIES PROCESSORS ${np} TIMEOUT 120
                          LABELS "crosscheck;np${np}" ENVIRONMENT "${MCA_TEST_ENV}")
   endforeach()
+  # settling bed of 1000 automata: packing fraction, coordination number, kinetic-energy decay
+  # statistically equal to gran/hooke/history and LIGGGHTS over 4 seeds (12 runs, ~80 s of CPU;
+  # tests/crosscheck/bed_README.md); not in the sanitizer build (too slow there)
+  if(NOT MCA_SANITIZE)
+    add_test(NAME crosscheck.bed_settle.np1
+             COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/crosscheck/bed_settle.py
+                     --lmp-mca $<TARGET_FILE:lmp_mca> --liggghts ${LIGGGHTS_EXECUTABLE}
+                     --mpiexec "${MPIEXEC_EXECUTABLE} ${MCA_MPIEXEC_FLAGS_STRING}" --np 1 --jobs 2)
+    set_tests_properties(crosscheck.bed_settle.np1 PROPERTIES PROCESSORS 2 TIMEOUT 600
+                         LABELS "crosscheck;np1" ENVIRONMENT "${MCA_TEST_ENV}")
+  endif()
 else()
   message(STATUS "liggghts not found: crosscheck.collisions tests skipped")
 endif()
