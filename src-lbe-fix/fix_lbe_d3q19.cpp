@@ -344,7 +344,7 @@ void FixLbeD3Q19::step()
 
 void FixLbeD3Q19::exchange_halo()
 {
-  std::vector<double> send, recv;
+  std::vector<double> &send = halo_send, &recv = halo_recv;    // kept: no page faults per step
   for (int d = 0; d < 3; d++) {
     int range_lo[3], range_hi[3];    // ranges of the other two dimensions, halos included below d
     for (int e = 0; e < 3; e++) {
@@ -379,6 +379,12 @@ void FixLbeD3Q19::exchange_halo()
               visit(fq[cell(idx[0], idx[1], idx[2])]);
         }
       };
+      if (periodic && comm->procgrid[d] == 1) {
+        // this rank is its own neighbour: copy the plane into the halo directly
+        const long shift = long(recv_plane - send_plane) * stride[d];
+        for_plane(send_plane, [&](double &value) { (&value)[shift] = value; });
+        continue;
+      }
       send.clear();
       for_plane(send_plane, [&](double &value) { send.push_back(value); });
       recv.assign(send.size(), 0.0);

@@ -121,7 +121,8 @@ class FixLbeD3Q19 : public Fix {
   // what the per-atom communication carries
   enum { STAGE_HYDRO, STAGE_INTERPOLATE, STAGE_DRAG_COEFFICIENT };
   int comm_stage = STAGE_HYDRO;
-  std::vector<double> row_buffer;    // one row of pulled populations and kernel scratch
+  std::vector<double> row_buffer;              // one row of pulled populations and kernel scratch
+  std::vector<double> halo_send, halo_recv;    // halo exchange buffers
   double sublo_seen[3], subhi_seen[3];
 
   int cell(int i, int j, int k) const { return (k + 1) * stride[2] + (j + 1) * stride[1] + i + 1; }
