@@ -296,6 +296,8 @@ void FixLbeD3Q19::init()
 
 void FixLbeD3Q19::setup(int /*vflag*/)
 {
+  time_fluid = time_coupling = 0.0;
+  fluid_steps_at_setup = fluid_steps;
   if (couple) check_coupling();    // here: the neighbor cutoffs are set after fix init()
   update_totals();
   if (couple) apply_hydro();
@@ -313,11 +315,14 @@ void FixLbeD3Q19::post_force(int /*vflag*/)
 
 void FixLbeD3Q19::step()
 {
+  const double t0 = MPI_Wtime();
   if (couple == COUPLE_PSM) map_solids();
   if (couple == COUPLE_DRAG) couple_drag_setup();
+  const double t1 = MPI_Wtime();
   exchange_halo();
   stream_collide();    // also sums the global vector, and the hydrodynamic forces
   std::swap(f, fnew);
+  const double t2 = MPI_Wtime();
   if (couple == COUPLE_DRAG) couple_drag_forces();
   if (couple) {
     if (couple == COUPLE_PSM) {
@@ -329,11 +334,29 @@ void FixLbeD3Q19::step()
       for (int d = 0; d < 3; d++) local[d] += hydro[i][d];
     MPI_Allreduce(local, &totals[6], 3, MPI_DOUBLE, MPI_SUM, world);
   }
+  time_fluid += t2 - t1;
+  time_coupling += (t1 - t0) + (MPI_Wtime() - t2);
   fluid_steps++;
   if (vtk_every && fluid_steps % vtk_every == 0) write_vtk();
   if (totals[5] > 0.1 * std::sqrt(3.0) && comm->me == 0)
     error->warning(FLERR, "fix lbe_d3q19: lattice Mach number {:.3g} (u dt/dx = {:.3g} > 0.1)",
                    totals[5], totals[5] / std::sqrt(3.0));
+}
+
+/* ----------------------------------------------------------------------
+   cost split of the run: fluid step (halo exchange, stream-collide incl. the PSM node
+   corrections and the implicit drag) and coupling (mapping the automata, their forces and
+   the per-atom communication), slowest rank
+------------------------------------------------------------------------- */
+
+void FixLbeD3Q19::post_run()
+{
+  const double mine[2] = {time_fluid, time_coupling};
+  double slowest[2];
+  MPI_Allreduce(mine, slowest, 2, MPI_DOUBLE, MPI_MAX, world);
+  if (comm->me == 0)
+    utils::logmesg(lmp, "fix lbe_d3q19: {} fluid steps, fluid {:.4g} s, coupling {:.4g} s\n",
+                   fluid_steps - fluid_steps_at_setup, slowest[0], slowest[1]);
 }
 
 /* ----------------------------------------------------------------------

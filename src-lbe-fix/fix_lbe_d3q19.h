@@ -36,6 +36,7 @@ class FixLbeD3Q19 : public Fix {
   void init() override;
   void setup(int) override;
   void post_force(int) override;
+  void post_run() override;
   double compute_vector(int) override;
   void write_restart(FILE *) override;
   void restart(char *) override;
@@ -79,6 +80,8 @@ class FixLbeD3Q19 : public Fix {
   int vtk_every = 0;    // write VTK every this many fluid steps (0: never)
   std::string vtk_prefix;
   bigint fluid_steps = 0;    // fluid steps done by this fix instance
+  bigint fluid_steps_at_setup = 0;
+  double time_fluid = 0.0, time_coupling = 0.0;    // this run, seconds
   int collision_trt;
   std::array<int, 6> wall;                        // 1 if face (xlo, xhi, ylo, ...) is a wall
   std::array<std::array<double, 3>, 6> wall_u;    // wall velocities (physical)
