@@ -120,7 +120,7 @@ class FixLbeD3Q19 : public Fix {
   std::vector<double> drag_beta, drag_vbar, drag_out;    // per owned node (kernel in/out)
   void couple_drag_setup();
   void couple_drag_forces();
-  void drag_stencil(int i, long *nodes, double *weights) const;
+  bool drag_stencil(int i, long *nodes, double *weights) const;
   // what the per-atom communication carries
   enum { STAGE_HYDRO, STAGE_INTERPOLATE, STAGE_DRAG_COEFFICIENT };
   int comm_stage = STAGE_HYDRO;

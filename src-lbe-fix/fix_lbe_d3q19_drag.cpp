@@ -36,11 +36,15 @@ constexpr double PI = 3.14159265358979323846;
 
 /* ----------------------------------------------------------------------
    the 8 nodes around atom i (owned or ghost) and their weights: local node indices, -1 for
-   nodes this rank does not own
+   nodes this rank does not own; false if it touches none of them for sure
 ------------------------------------------------------------------------- */
 
-void FixLbeD3Q19::drag_stencil(int i, long *nodes, double *weights) const
+bool FixLbeD3Q19::drag_stencil(int i, long *nodes, double *weights) const
 {
+  // ghost copies farther than dx from this sub-domain touch none of its nodes
+  for (int d = 0; d < 3; d++)
+    if (atom->x[i][d] < domain->sublo[d] - dx || atom->x[i][d] > domain->subhi[d] + dx)
+      return false;
   LbeDrag::Stencil1 st[3];
   for (int d = 0; d < 3; d++)
     st[d] = LbeDrag::stencil1((atom->x[i][d] - domain->boxlo[d]) / dx, domain->periodicity[d],
@@ -55,6 +59,7 @@ void FixLbeD3Q19::drag_stencil(int i, long *nodes, double *weights) const
         nodes[m] = mine ? long((size_t(l[2]) * n[1] + l[1]) * n[0] + l[0]) : -1;
         weights[m] = st[0].w[a] * st[1].w[b] * st[2].w[c];
       }
+  return true;
 }
 
 /* ----------------------------------------------------------------------
@@ -76,7 +81,7 @@ void FixLbeD3Q19::couple_drag_setup()
   for (int i = 0; i < nall; i++) {
     if (!(mask[i] & groupbit)) continue;
     const double volume = 4.0 / 3.0 * PI * std::pow(atom->radius[i], 3);
-    drag_stencil(i, stencil, weights);
+    if (!drag_stencil(i, stencil, weights)) continue;
     for (int m = 0; m < 8; m++)
       if (stencil[m] >= 0) solid[stencil[m]] += weights[m] * volume;
   }
@@ -88,8 +93,7 @@ void FixLbeD3Q19::couple_drag_setup()
   for (int i = 0; i < nall; i++)
     for (int d = 0; d < 6; d++) hydro[i][d] = 0.0;
   for (int i = 0; i < nall; i++) {
-    if (!(mask[i] & groupbit)) continue;
-    drag_stencil(i, stencil, weights);
+    if (!(mask[i] & groupbit) || !drag_stencil(i, stencil, weights)) continue;
     for (int m = 0; m < 8; m++) {
       if (stencil[m] < 0) continue;
       hydro[i][0] += weights[m] * drag_eps[stencil[m]];
@@ -116,8 +120,7 @@ void FixLbeD3Q19::couple_drag_setup()
   // 3. per owned node: beta dt / rho0 and vbar (lattice units); body force on the fluid part
   std::vector<double> cv_sum(nodes, 0.0), cv_v(3 * nodes, 0.0);
   for (int i = 0; i < nall; i++) {
-    if (!(mask[i] & groupbit) || drag_cv[i] == 0.0) continue;
-    drag_stencil(i, stencil, weights);
+    if (!(mask[i] & groupbit) || drag_cv[i] == 0.0 || !drag_stencil(i, stencil, weights)) continue;
     for (int m = 0; m < 8; m++) {
       if (stencil[m] < 0) continue;
       const double share = weights[m] * drag_cv[i];
@@ -153,8 +156,8 @@ void FixLbeD3Q19::couple_drag_forces()
   double weights[8];
   for (int i = 0; i < nall; i++) {
     for (int d = 0; d < 6; d++) hydro[i][d] = 0.0;
-    if (!(atom->mask[i] & groupbit) || drag_cv[i] == 0.0) continue;
-    drag_stencil(i, stencil, weights);
+    if (!(atom->mask[i] & groupbit) || drag_cv[i] == 0.0 || !drag_stencil(i, stencil, weights))
+      continue;
     for (int m = 0; m < 8; m++) {
       if (stencil[m] < 0 || drag_cv_sum[stencil[m]] <= 0.0) continue;
       const double share = -force_scale * weights[m] * drag_cv[i] / drag_cv_sum[stencil[m]];
