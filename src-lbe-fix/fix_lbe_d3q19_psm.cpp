@@ -20,6 +20,7 @@
 #include "domain.h"
 #include "error.h"
 #include "lbe_psm.h"
+#include "math_const.h"
 #include "memory.h"
 #include "neighbor.h"
 
@@ -47,6 +48,21 @@ void FixLbeD3Q19::check_coupling()
                  "fix lbe_d3q19 couple drag: ghost cutoff {} is less than sqrt(3) dx + skin/2 = "
                  "{}; use comm_modify cutoff {}",
                  comm->get_comm_cutoff(), needed, needed);
+    // the drag on the automata is explicit over a fluid step: an automaton must not relax to
+    // the fluid velocity within one (Stokes response time m / (3 pi mu d); shorter in beds)
+    double shortest = 1e300;
+    for (int i = 0; i < atom->nlocal; i++)
+      if ((atom->mask[i] & groupbit) && atom->rmass)
+        shortest = std::min(shortest, atom->rmass[i] /
+                                          (6.0 * MathConst::MY_PI * rho0 * nu * atom->radius[i]));
+    double global_shortest = 0.0;
+    MPI_Allreduce(&shortest, &global_shortest, 1, MPI_DOUBLE, MPI_MIN, world);
+    if (comm->me == 0 && global_shortest < dt_fluid)
+      error->warning(FLERR,
+                     "fix lbe_d3q19 couple drag: automaton response time m / (3 pi mu d) = {:.4g} "
+                     "is shorter than the fluid step {:.4g}: the drag on it is unstable; use a "
+                     "smaller timestep or nevery",
+                     global_shortest, dt_fluid);
     return;
   }
   double rmax = 0.0;
