@@ -41,11 +41,12 @@ void FixLbeD3Q19::check_coupling()
     error->all(FLERR, "fix lbe_d3q19 couple {} requires ghost velocities: use comm_modify vel yes",
                mode);
   if (couple == COUPLE_DRAG) {
-    // the 8 nodes around an automaton lie within sqrt(3) dx of it
-    const double needed = std::sqrt(3.0) * dx + 0.5 * neighbor->skin;
+    // the 8 nodes around an automaton lie within dx of it in each dimension (LAMMPS's brick
+    // communication takes ghosts by the distance per dimension); atoms drift skin/2
+    const double needed = dx + 0.5 * neighbor->skin;
     if (comm->get_comm_cutoff() < needed)
       error->all(FLERR,
-                 "fix lbe_d3q19 couple drag: ghost cutoff {} is less than sqrt(3) dx + skin/2 = "
+                 "fix lbe_d3q19 couple drag: ghost cutoff {} is less than dx + skin/2 = "
                  "{}; use comm_modify cutoff {}",
                  comm->get_comm_cutoff(), needed, needed);
     // the drag on the automata is explicit over a fluid step: an automaton must not relax to
@@ -70,13 +71,14 @@ void FixLbeD3Q19::check_coupling()
     if (atom->mask[i] & groupbit) rmax = std::max(rmax, atom->radius[i]);
   double global_rmax = 0.0;
   MPI_Allreduce(&rmax, &global_rmax, 1, MPI_DOUBLE, MPI_MAX, world);
-  // a cell an automaton covers lies within R + sqrt(3)/2 dx of its centre; atoms move up to
-  // half the skin between reneighborings
-  const double needed = global_rmax + std::sqrt(3.0) * dx + 0.5 * neighbor->skin;
+  // an owned node's cell reaches dx/2 beyond its centre, which lies in the sub-domain: a sphere
+  // covering it is within R + dx/2 of the sub-domain in each dimension (LAMMPS's brick
+  // communication takes ghosts by the distance per dimension); atoms drift skin/2
+  const double needed = global_rmax + 0.5 * dx + 0.5 * neighbor->skin;
   if (comm->get_comm_cutoff() < needed)
     error->all(FLERR,
                "fix lbe_d3q19 couple psm: ghost cutoff {} is less than the largest radius + "
-               "sqrt(3) dx + skin/2 = {}; use comm_modify cutoff {}",
+               "dx/2 + skin/2 = {}; use comm_modify cutoff {}",
                comm->get_comm_cutoff(), needed, needed);
 }
 

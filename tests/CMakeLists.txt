@@ -197,14 +197,14 @@ foreach(np 1 2)
   mca_add_cli_cases(lbe ${np} lbe_case.in ${cases})
   mca_add_cli_cases(lbe_psm ${np} lbe_psm_case.in
       "comm|vel no cutoff 4|couple psm requires ghost velocities: use comm_modify vel yes"
-      "comm|vel yes cutoff 1.5|ghost cutoff 1.5 is less than the largest radius [+] sqrt[(]3[)] dx [+] skin/2 = 2.88")
+      "comm|vel yes cutoff 1.5|ghost cutoff 1.5 is less than the largest radius [+] dx/2 [+] skin/2 = 1.65")
   mca_add_cli_test(lbe_psm_ok ${np} 0 "^lbe psm case OK$" -in lbe_psm_case.in)
   mca_add_cli_test(lbe_drag_ok ${np} 0 "^lbe psm case OK$" -in lbe_psm_case.in -var mode drag)
   mca_add_cli_test(lbe_drag_response ${np} 0
                    "WARNING: fix lbe_d3q19 couple drag: automaton response time m / [(]3 pi mu d[)] = 0.138"
                    -in lbe_psm_case.in -var mode drag -var diam 0.5)
   mca_add_cli_test(lbe_drag_cutoff ${np} 1
-                   "${E}fix lbe_d3q19 couple drag: ghost cutoff 1 is less than sqrt[(]3[)] dx [+] skin/2 = 1.88"
+                   "${E}fix lbe_d3q19 couple drag: ghost cutoff 1 is less than dx [+] skin/2 = 1.15"
                    -in lbe_psm_case.in -var mode drag -var diam 0.5 -var comm "vel yes cutoff 1.0")
   mca_add_cli_test(lbe_ok ${np} 0 "^lbe case OK$" -in lbe_case.in)
 endforeach()

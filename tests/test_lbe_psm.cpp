@@ -110,12 +110,13 @@ class LbePsm : public MCATest::LammpsTest {
 
   // periodic L^3 box, spheres given as (x y z diameter), fix lb with fix_args
   void make_box(int L, const std::vector<std::array<double, 4>> &spheres,
-                const std::string &fix_args, const std::string &extra = "")
+                const std::string &fix_args, const std::string &extra = "", double cutoff = 0.0)
   {
+    if (cutoff == 0.0) cutoff = L / 2.0 - 0.01;
     const std::string l = std::to_string(L);
     commands({"units lj", "atom_style sphere", "atom_modify map array", "boundary p p p", extra,
               "region box block 0 " + l + " 0 " + l + " 0 " + l, "create_box 1 box",
-              "comm_modify vel yes cutoff " + std::to_string(L / 2.0 - 0.01), "timestep 1.0"});
+              "comm_modify vel yes cutoff " + num(cutoff), "timestep 1.0"});
     for (const auto &s : spheres)
       command("create_atoms 1 single " + num(s[0]) + " " + num(s[1]) + " " + num(s[2]) +
               " units box");
@@ -182,7 +183,8 @@ class LbePsmFree : public LbePsm {
  protected:
   void make_free(const std::string &extra = "")
   {
-    make_box(16, {{4.3, 8.0, 8.1, 6.0}, {12.2, 7.6, 8.0, 5.0}}, "nu 0.1 couple psm", extra);
+    // ghost cutoff just above the minimum R + dx/2 + skin/2 = 3.65
+    make_box(16, {{4.3, 8.0, 8.1, 6.0}, {12.2, 7.6, 8.0, 5.0}}, "nu 0.1 couple psm", extra, 3.66);
     commands({"velocity all set 0.01 0.002 -0.001", "velocity all set 0.004 0 0.003 units box",
               "group one id 1", "velocity one set 0.012 -0.003 0 units box",
               "fix move all nve/sphere"});
@@ -265,7 +267,7 @@ TEST_F(LbePsmFree, RestartContinuesBitForBit)
   command("write_restart " + file);
   command("run 100 post no");
   const auto continuous = sphere_state();
-  commands({"clear", "read_restart " + file, "comm_modify vel yes cutoff 7.99", "timestep 1.0",
+  commands({"clear", "read_restart " + file, "comm_modify vel yes cutoff 3.66", "timestep 1.0",
             "fix lb all lbe_d3q19 dx 1.0 rho 1.0 nu 0.1 couple psm", "fix move all nve/sphere",
             "run 100 post no"});
   EXPECT_EQ(sphere_state(), continuous);
@@ -332,7 +334,7 @@ class LbeDragCoupling : public LbePsm {
               "region box block 0 " + l + " 0 " + l + " 0 " + l, "create_box 1 box",
               "create_atoms 1 random " + std::to_string(n_spheres) + " 4821 NULL",
               "set type 1 diameter " + num(d), "set type 1 density " + num(density),
-              "comm_modify vel yes cutoff 2.0", "timestep 1.0",
+              "comm_modify vel yes cutoff 1.16", "timestep 1.0",    // minimum: dx + skin/2
               "fix lb all lbe_d3q19 dx 1.0 rho 1.0 " + fix_args});
   }
   std::array<double, 3> sphere_momentum()
