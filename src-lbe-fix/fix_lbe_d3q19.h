@@ -111,6 +111,7 @@ class FixLbeD3Q19 : public Fix {
   std::vector<Cover> covers;
   std::vector<SolidNode> solid_nodes;
   void map_solids();
+  void node_position(size_t node, double *x) const;
   void correct_solid_nodes(const D3Q19::Row &, D3Q19::Relaxation, size_t node0, size_t &next);
   void apply_hydro();
   void check_coupling();

@@ -84,6 +84,13 @@ void FixLbeD3Q19::check_coupling()
 
 /* ---------------------------------------------------------------------- */
 
+// centre of owned node `node` (physical coordinates)
+void FixLbeD3Q19::node_position(size_t node, double *x) const
+{
+  const size_t idx[3] = {node % n[0], (node / n[0]) % n[1], node / (size_t(n[0]) * n[1])};
+  for (int d = 0; d < 3; d++) x[d] = domain->boxlo[d] + (lo[d] + double(idx[d]) + 0.5) * dx;
+}
+
 void FixLbeD3Q19::map_solids()
 {
   covers.clear();
@@ -127,11 +134,8 @@ void FixLbeD3Q19::map_solids()
   const double to_lattice = dt_fluid / dx;
   for (size_t m = 0; m < covers.size();) {
     SolidNode s{covers[m].node, int(m), 0, 0.0, {0.0, 0.0, 0.0}};
-    const int gi = int(s.node % n[0]), gj = int((s.node / n[0]) % n[1]),
-              gk = int(s.node / (size_t(n[0]) * n[1]));
-    const double xnode[3] = {domain->boxlo[0] + (lo[0] + gi + 0.5) * dx,
-                             domain->boxlo[1] + (lo[1] + gj + 0.5) * dx,
-                             domain->boxlo[2] + (lo[2] + gk + 0.5) * dx};
+    double xnode[3];
+    node_position(s.node, xnode);
     double eps_sum = 0.0;
     for (; m < covers.size() && covers[m].node == s.node; m++, s.count++) {
       const Cover &cv = covers[m];
@@ -166,11 +170,8 @@ void FixLbeD3Q19::correct_solid_nodes(const D3Q19::Row &row, D3Q19::Relaxation r
     const int i = int(s.node - node0);
     double to_fluid[3];
     D3Q19::psm_correct(row.fin, row.fout, i, relax, s.B, s.us, to_fluid);
-    const int gi = int(s.node % n[0]), gj = int((s.node / n[0]) % n[1]),
-              gk = int(s.node / (size_t(n[0]) * n[1]));
-    const double xnode[3] = {domain->boxlo[0] + (lo[0] + gi + 0.5) * dx,
-                             domain->boxlo[1] + (lo[1] + gj + 0.5) * dx,
-                             domain->boxlo[2] + (lo[2] + gk + 0.5) * dx};
+    double xnode[3];
+    node_position(s.node, xnode);
     double eps_sum = 0.0;
     for (int m = s.first; m < s.first + s.count; m++) eps_sum += covers[m].eps;
     for (int m = s.first; m < s.first + s.count; m++) {

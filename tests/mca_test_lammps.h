@@ -12,6 +12,8 @@
 #include <gtest/gtest.h>
 #include <cstdlib>
 #include <mpi.h>
+#include <cmath>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -49,6 +51,25 @@ class LammpsTest : public ::testing::Test {
            std::to_string(nprocs) + "." + suffix;
   }
 };
+
+// Rank-count reference: the 1-rank run of a test writes `state` to `file`; runs on more ranks
+// (ctest fixtures order them) compare with it, |a - b| <= rel * (1 + |b|) per value
+inline void check_against_one_rank(const std::vector<double> &state, const std::string &file,
+                                   int nprocs, int me, double rel)
+{
+  if (nprocs == 1) {
+    if (me == 0)
+      std::ofstream(file, std::ios::binary)
+          .write(reinterpret_cast<const char *>(state.data()), state.size() * sizeof(double));
+    return;
+  }
+  std::ifstream in(file, std::ios::binary);
+  ASSERT_TRUE(in.good()) << "run the 1-rank case first (ctest fixture), no " << file;
+  std::vector<double> expected(state.size());
+  in.read(reinterpret_cast<char *>(expected.data()), expected.size() * sizeof(double));
+  for (size_t m = 0; m < state.size(); m++)
+    EXPECT_NEAR(state[m], expected[m], rel * (1.0 + std::fabs(expected[m]))) << "value " << m;
+}
 
 // sum of an int over all ranks
 inline long long sum_all(long long local)

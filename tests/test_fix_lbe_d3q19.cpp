@@ -300,22 +300,13 @@ class FixLbeDecomposition : public FixLbe {
 TEST_F(FixLbeDecomposition, SameFieldsOnAnyRankCountAndGrid)
 {
   const auto state = run_vortex("", 200);
-  const std::string ref = "lbe_vortex.reference";
-  if (nprocs == 1) {
-    if (me == 0)
-      std::ofstream(ref, std::ios::binary)
-          .write(reinterpret_cast<const char *>(state.data()), state.size() * sizeof(double));
-  } else {
-    std::ifstream in(ref, std::ios::binary);
-    ASSERT_TRUE(in.good()) << "run the 1-rank case first (ctest fixture lbe_vortex)";
-    std::vector<double> expected(state.size());
-    in.read(reinterpret_cast<char *>(expected.data()), expected.size() * sizeof(double));
-    for (size_t m = 0; m < state.size(); m++) ASSERT_NEAR(state[m], expected[m], 1e-14);
-    for (const char *grid : {"processors 1 * *", "processors * 1 *", "processors * * 1"}) {
-      command("clear");
-      const auto other = run_vortex(grid, 200);
-      for (size_t m = 0; m < state.size(); m++) ASSERT_NEAR(other[m], state[m], 1e-14) << grid;
-    }
+  // velocities ~1e-2: the tolerance is 1e-14 absolute
+  MCATest::check_against_one_rank(state, "lbe_vortex.reference", nprocs, me, 1e-14);
+  if (nprocs == 1) return;
+  for (const char *grid : {"processors 1 * *", "processors * 1 *", "processors * * 1"}) {
+    command("clear");
+    const auto other = run_vortex(grid, 200);
+    for (size_t m = 0; m < state.size(); m++) ASSERT_NEAR(other[m], state[m], 1e-14) << grid;
   }
 }
 

@@ -141,6 +141,17 @@ class LbePsm : public MCATest::LammpsTest {
   }
 
   double vector(int i) { return fluid()->compute_vector(i); }
+
+  // momentum of the spheres / automata (x y z), summed over ranks
+  std::array<double, 3> sphere_momentum()
+  {
+    double local[3] = {0.0, 0.0, 0.0};
+    for (int i = 0; i < lmp->atom->nlocal; i++)
+      for (int d = 0; d < 3; d++) local[d] += lmp->atom->rmass[i] * lmp->atom->v[i][d];
+    std::array<double, 3> sum;
+    MPI_Allreduce(local, sum.data(), 3, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+    return sum;
+  }
 };
 
 // Zick & Homsy (1982), simple cubic array: K = F / (6 pi mu a U), U the superficial velocity;
@@ -189,16 +200,6 @@ class LbePsmFree : public LbePsm {
               "group one id 1", "velocity one set 0.012 -0.003 0 units box",
               "fix move all nve/sphere"});
   }
-  // momentum of the spheres (x y z), summed over ranks
-  std::array<double, 3> sphere_momentum()
-  {
-    double local[3] = {0.0, 0.0, 0.0};
-    for (int i = 0; i < lmp->atom->nlocal; i++)
-      for (int d = 0; d < 3; d++) local[d] += lmp->atom->rmass[i] * lmp->atom->v[i][d];
-    std::array<double, 3> sum;
-    MPI_Allreduce(local, sum.data(), 3, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
-    return sum;
-  }
   // positions, velocities, spins and hydrodynamic forces of both spheres, by atom ID
   std::vector<double> sphere_state()
   {
@@ -242,21 +243,8 @@ TEST_F(LbePsmFree, SameStateOnAnyRankCount)
 {
   make_free();
   command("run 200 post no");
-  const auto state = sphere_state();
-  const std::string ref = "lbe_psm_free.reference";
-  if (nprocs == 1) {
-    if (me == 0)
-      std::ofstream(ref, std::ios::binary)
-          .write(reinterpret_cast<const char *>(state.data()), state.size() * sizeof(double));
-  } else {
-    std::ifstream in(ref, std::ios::binary);
-    ASSERT_TRUE(in.good()) << "run the 1-rank case first (ctest fixture lbe_psm)";
-    std::vector<double> expected(state.size());
-    in.read(reinterpret_cast<char *>(expected.data()), expected.size() * sizeof(double));
-    // sums of the same node contributions in another order: round-off only
-    for (size_t m = 0; m < state.size(); m++)
-      EXPECT_NEAR(state[m], expected[m], 1e-12 * (1.0 + std::fabs(expected[m]))) << m;
-  }
+  // sums of the same node contributions in another order: round-off only
+  MCATest::check_against_one_rank(sphere_state(), "lbe_psm_free.reference", nprocs, me, 1e-12);
 }
 
 TEST_F(LbePsmFree, RestartContinuesBitForBit)
@@ -336,15 +324,6 @@ class LbeDragCoupling : public LbePsm {
               "set type 1 diameter " + num(d), "set type 1 density " + num(density),
               "comm_modify vel yes cutoff 1.16", "timestep 1.0",    // minimum: dx + skin/2
               "fix lb all lbe_d3q19 dx 1.0 rho 1.0 " + fix_args});
-  }
-  std::array<double, 3> sphere_momentum()
-  {
-    double local[3] = {0.0, 0.0, 0.0};
-    for (int i = 0; i < lmp->atom->nlocal; i++)
-      for (int d = 0; d < 3; d++) local[d] += lmp->atom->rmass[i] * lmp->atom->v[i][d];
-    std::array<double, 3> sum;
-    MPI_Allreduce(local, sum.data(), 3, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
-    return sum;
   }
 };
 
@@ -442,17 +421,5 @@ TEST_F(LbeDragCoupling, SameStateOnAnyRankCount)
   });
   std::vector<double> state;
   for (int m : order) state.insert(state.end(), &by_tag[9 * m], &by_tag[9 * m + 9]);
-  const std::string ref = "lbe_drag_cloud.reference";
-  if (nprocs == 1) {
-    if (me == 0)
-      std::ofstream(ref, std::ios::binary)
-          .write(reinterpret_cast<const char *>(state.data()), state.size() * sizeof(double));
-  } else {
-    std::ifstream in(ref, std::ios::binary);
-    ASSERT_TRUE(in.good()) << "run the 1-rank case first (ctest fixture lbe_psm)";
-    std::vector<double> expected(state.size());
-    in.read(reinterpret_cast<char *>(expected.data()), expected.size() * sizeof(double));
-    for (size_t m = 0; m < state.size(); m++)
-      EXPECT_NEAR(state[m], expected[m], 1e-12 * (1.0 + std::fabs(expected[m]))) << m;
-  }
+  MCATest::check_against_one_rank(state, "lbe_drag_cloud.reference", nprocs, me, 1e-12);
 }
