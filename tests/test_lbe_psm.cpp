@@ -423,3 +423,32 @@ TEST_F(LbeDragCoupling, SameStateOnAnyRankCount)
   for (int m : order) state.insert(state.end(), &by_tag[9 * m], &by_tag[9 * m + 9]);
   MCATest::check_against_one_rank(state, "lbe_drag_cloud.reference", nprocs, me, 1e-12);
 }
+
+// a restarted coupled run continues bit for bit: fluid populations (global restart data) and
+// each automaton's hydrodynamic force (per-atom restart data, acting until the next fluid step)
+TEST_F(LbeDragCoupling, RestartContinuesBitForBit)
+{
+  const std::string file = scratch("restart");
+  const std::string fix = "fix lb all lbe_d3q19 dx 1.0 rho 1.0 nu 0.1 nevery 2 force 1e-5 0 0 "
+                          "couple drag";
+  make_cloud(8, 60, 0.6, "nu 0.1 nevery 2 force 1e-5 0 0 couple drag", 50.0);
+  commands({"velocity all set 0.001 -0.002 0.0005", "fix move all nve/sphere", "run 51 post no",
+            "write_restart " + file, "run 51 post no"});
+  auto state = [&]() {
+    std::vector<double> local(60 * 6, 0.0), all(local.size());
+    Atom *atom = lmp->atom;
+    for (int i = 0; i < atom->nlocal; i++)
+      for (int d = 0; d < 3; d++) {
+        local[6 * (atom->tag[i] - 1) + d] = atom->v[i][d];
+        local[6 * (atom->tag[i] - 1) + 3 + d] = fluid()->array_atom[i][d];
+      }
+    MPI_Allreduce(local.data(), all.data(), int(all.size()), MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+    return all;
+  };
+  const auto continuous = state();
+  commands({"clear", "read_restart " + file, "comm_modify vel yes cutoff 1.16", "timestep 1.0", fix,
+            "fix move all nve/sphere", "run 51 post no"});
+  EXPECT_EQ(state(), continuous);
+  MPI_Barrier(MPI_COMM_WORLD);
+  if (me == 0) std::remove(file.c_str());
+}
