@@ -25,22 +25,10 @@ echo "lammps-2025: source  $src"
 echo "lammps-2025: build   $build"
 echo "lammps-2025: prefix  $prefix"
 
-sudo_cmd=()
-if [ "$(id -u)" != 0 ]; then sudo_cmd=(sudo); fi
-
 # ---------------------------------------------------------------- build dependencies
 packages=(dpkg-dev xz-utils cmake g++ make libopenmpi-dev openmpi-bin libpng-dev libjpeg-dev
   zlib1g-dev)
-missing=()
-for p in "${packages[@]}"; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
-done
-if [ ${#missing[@]} -gt 0 ]; then
-  echo "lammps-2025: installing ${missing[*]}"
-  "${sudo_cmd[@]}" apt-get update -qq
-  DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends \
-    "${missing[@]}" >/dev/null
-fi
+"$(dirname "$0")/apt-install-missing.sh" lammps-2025 "${packages[@]}"
 
 # ---------------------------------------------------------------- 1. fetch + extract
 dsc="$download/lammps_$debversion.dsc"

@@ -14,16 +14,7 @@ packages=(lammps liblammps-dev libopenmpi-dev openmpi-bin libeigen3-dev libgtest
 sudo_cmd=()
 if [ "$(id -u)" != 0 ]; then sudo_cmd=(sudo); fi
 
-missing=()
-for p in "${packages[@]}"; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
-done
-if [ ${#missing[@]} -gt 0 ]; then
-  echo "setup: installing ${missing[*]}"
-  "${sudo_cmd[@]}" apt-get update -qq
-  DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends \
-    "${missing[@]}" >/dev/null
-fi
+"$(dirname "$0")/apt-install-missing.sh" setup "${packages[@]}"
 
 version=$(dpkg-query -W -f='${source:Version}' liblammps0)
 upstream=${version%%+*}

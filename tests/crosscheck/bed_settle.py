@@ -33,6 +33,8 @@ import time
 
 import numpy as np
 
+from textable import write_table
+
 HERE = os.path.dirname(os.path.abspath(__file__))
 CODES = ("mca", "gran", "liggghts")
 CODE_TEXT = {"mca": "pair mca", "gran": "gran/hooke/history", "liggghts": "LIGGGHTS"}
@@ -408,14 +410,7 @@ def print_table(table, nseeds, fp, rst):
         cells.append("%.2e" % row["tol"] if row["tol"] is not None else "-")
         cells.append("-" if row["ok"] is None else ("yes" if row["ok"] else "FAIL"))
         rows.append(tuple(cells))
-    widths = [max(len(r[k]) for r in rows + [head]) for k in range(len(head))]
-    line = lambda r: "  ".join(c.ljust(w) for c, w in zip(r, widths)).rstrip()
-    rule = "  ".join(("=" if rst else "-") * w for w in widths)
-    fp.write((rule + "\n" if rst else "") + line(head) + "\n" + rule + "\n")
-    for r in rows:
-        fp.write(line(r) + "\n")
-    if rst:
-        fp.write(rule + "\n")
+    write_table(fp, head, rows, rst)
     fp.write("\nmean +- standard error over %d seeds; differences relative to the mean of all "
              "runs; tolerance %g pooled standard errors of a difference of two means "
              "(observables with pass '-' are shown, not compared)\n" % (nseeds, K_SIGMA))

@@ -26,6 +26,8 @@ import time
 
 import numpy as np
 
+from textable import write_table
+
 HERE = os.path.dirname(os.path.abspath(__file__))
 CODES = ("mca", "gran", "liggghts")
 
@@ -267,14 +269,7 @@ def print_table(table, fp, rst):
         scale = OBS_SCALE.get(name, 1.0)
         rows.append((label, OBS_TEXT[name]) + tuple("%.8g" % (v * scale) for v in values) +
                     ("%.8g" % (ref * scale), "%.0e %.0e %.0e%s" % (tol + ("" if ok else " FAIL",))))
-    widths = [max(len(r[k]) for r in rows + [head]) for k in range(len(head))]
-    line = lambda r: "  ".join(c.ljust(w) for c, w in zip(r, widths)).rstrip()
-    rule = "  ".join(("=" if rst else "-") * w for w in widths)
-    fp.write((rule + "\n" if rst else "") + line(head) + "\n" + rule + "\n")
-    for r in rows:
-        fp.write(line(r) + "\n")
-    if rst:
-        fp.write(rule + "\n")
+    write_table(fp, head, rows, rst)
     fp.write("\ntolerance: relative, against the analytic value, of pair mca against "
              "gran/hooke/history, of pair mca against LIGGGHTS\n")
 
