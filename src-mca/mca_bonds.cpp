@@ -26,8 +26,35 @@
 
 #include <cmath>
 #include <cstring>
+#include <vector>
 
 using namespace LAMMPS_NS;
+
+/* ----------------------------------------------------------------------
+   every pair of types present in the groups must have a neighbor cutoff that reaches the
+   largest bonding distance (R_i + R_j)(1 + tol) of its automata
+------------------------------------------------------------------------- */
+
+void MCABonds::check_reach(double tol, int groupbits)
+{
+  const int ntypes = atom->ntypes;
+  std::vector<double> maxrad(ntypes + 1, 0.0), maxrad_all(ntypes + 1, 0.0);
+  for (int i = 0; i < atom->nlocal; i++)
+    if (atom->mask[i] & groupbits)
+      maxrad[atom->type[i]] = MAX(maxrad[atom->type[i]], atom->radius[i]);
+  MPI_Allreduce(maxrad.data(), maxrad_all.data(), ntypes + 1, MPI_DOUBLE, MPI_MAX, world);
+  for (int it = 1; it <= ntypes; it++)
+    for (int jt = it; jt <= ntypes; jt++) {
+      if (maxrad_all[it] <= 0.0 || maxrad_all[jt] <= 0.0) continue;
+      const double reach = (maxrad_all[it] + maxrad_all[jt]) * (1.0 + tol);
+      const double cut = sqrt(neighbor->cutneighsq[it][jt]);
+      if (reach > cut)
+        error->all(FLERR,
+                   "mca_bonds create: tol {} reaches {:.6g} for types {} {}, beyond their "
+                   "neighbor cutoff {:.6g}; increase the neighbor skin to at least {:.6g}",
+                   tol, reach, it, jt, cut, reach - cut + neighbor->skin);
+    }
+}
 
 /* ---------------------------------------------------------------------- */
 
@@ -81,21 +108,13 @@ void MCABonds::command(int narg, char **arg)
 
   NeighList *list = build_full_list();
   if (mode == "create") {
-    double maxrad = 0.0, maxrad_all = 0.0;
-    for (int i = 0; i < atom->nlocal; i++) maxrad = MAX(maxrad, atom->radius[i]);
-    MPI_Allreduce(&maxrad, &maxrad_all, 1, MPI_DOUBLE, MPI_MAX, world);
-    const double reach = 2.0 * maxrad_all * (1.0 + tol);
     // a bond made at (Ri + Rj)(1 + tol) must not be past its breaking strain already
     for (int it = 1; it <= atom->ntypes; it++)
       for (int jt = it; jt <= atom->ntypes; jt++)
         if (tol >= pair->coeffs(it, jt).eps_max)
           error->all(FLERR, "mca_bonds create: tol {} must be < eps_max {} of types {} {}", tol,
                      pair->coeffs(it, jt).eps_max, it, jt);
-    if (reach > neighbor->cutneighmin)
-      error->all(FLERR,
-                 "mca_bonds create: tol {} reaches {:.6g}, beyond the neighbor cutoff "
-                 "{:.6g}; increase the neighbor skin to at least {:.6g}",
-                 tol, reach, neighbor->cutneighmin, reach - neighbor->cutneighmin + neighbor->skin);
+    check_reach(tol, bit1 | bit2);
   }
   const double *radius = atom->radius;
   double **x = atom->x;

@@ -24,6 +24,7 @@ class MCABonds : public Command {
 
  private:
   class NeighList *build_full_list();
+  void check_reach(double tol, int groupbits);
 };
 
 }    // namespace LAMMPS_NS

@@ -88,5 +88,30 @@ def main(out):
         f.write("\n".join(lines) + "\n")
 
 
+def affine_moduli(k, chi, g, d, phi, Z):
+    """Young's modulus and Poisson ratio of the affine estimate for equal spheres (d = r0)."""
+    n = phi / (math.pi * d**3 / 6.0)
+    C = n * Z * d * d / 2.0
+    S = math.pi * d * d / 4.0
+    k_t = 2.0 * g / d
+    lam = C * ((k - k_t) / 15.0 + 2.0 * chi * S / (27.0 * d))
+    mu = C * (2.0 * k + 3.0 * k_t) / 30.0
+    return mu * (3.0 * lam + 2.0 * mu) / (lam + mu), lam / (2.0 * (lam + mu))
+
+
+def material_modulus(path, name, phi, Z):
+    """Affine E of material NAME of a material file on a packing (phi, Z), e.g. fcc 0.7405 12."""
+    for line in open(path):
+        words = line.split("#")[0].split()
+        if len(words) > 2 and words[0] == "material" and words[1] == name:
+            v = dict(zip(words[2::2], (float(x) for x in words[3::2])))
+            return affine_moduli(v["k"], v.get("chi", 0.0), v.get("g", 0.0), v["diameter"], phi, Z)
+    sys.exit(f"no material {name} in {path}")
+
+
 if __name__ == "__main__":
-    main(sys.argv[1] if len(sys.argv) > 1 else "potentials/soil.mca")
+    if len(sys.argv) == 6 and sys.argv[1] == "--modulus":    # --modulus FILE MAT PHI Z
+        E, nu = material_modulus(sys.argv[2], sys.argv[3], float(sys.argv[4]), float(sys.argv[5]))
+        print(f"{E:.6g} {nu:.6g}")
+    else:
+        main(sys.argv[1] if len(sys.argv) > 1 else "potentials/soil.mca")

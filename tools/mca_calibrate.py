@@ -1,0 +1,288 @@
+#!/usr/bin/python3
+"""Calibrate pair_style mca coefficients with virtual tests and write a material file.
+
+For each material, from its target Young's modulus E, Poisson ratio nu and tensile strength
+sigma_t, this script
+  1. packs a periodic cube of polydisperse automata (tools/virtual/in.pack: random insertion,
+     frictionless compression, confinement at the pressure pstar k/d, relaxation),
+  2. runs a virtual uniaxial tension test of the bonded packing (tools/virtual/in.tension:
+     the box is stretched along z, a barostat keeps the lateral stresses at zero) and measures
+     E (slope of stress vs strain before the first bond breaks), nu (minus the lateral over the
+     axial strain in the same range) and sigma_t (the peak stress),
+  3. updates the coefficients and repeats until all three are within tolerance:
+       nu depends only on the ratio chi/k (at the fixed k_t = k/2): secant on lambda/mu-like
+          x = nu/(1 - 2 nu), which is close to linear in chi/k (the affine estimate is linear);
+       E is proportional to k at fixed chi/k and g/k: k *= E_target/E (chi, g follow);
+       sigma_t ~ E eps_max for brittle bonds: eps_max *= (sigma_target/sigma_t)(E/E_target).
+The starting point is the affine estimate of tools/mca_affine_calibration.py; damping is 10 %
+of critical for a bonded pair as there.  The material file records the measured values, the
+packing and the number of iterations (provenance).
+
+  tools/mca_calibrate.py --lmp build/lmp_mca --out potentials/soil.mca           # clay loam sand
+  tools/mca_calibrate.py --lmp build/lmp_mca --target myclay 12e6 0.35 10e3 1850 0.45 --out my.mca
+  tools/mca_calibrate.py --lmp build/lmp_mca --seed 99 --verify my.mca myclay 12e6 0.35 10e3
+"""
+import argparse
+import math
+import os
+import shlex
+import subprocess
+import sys
+
+import numpy as np
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, HERE)
+import mca_affine_calibration as affine  # noqa: E402
+
+PHI_BONDED = 0.635   # volume fraction of the confined packing (measured: 0.633-0.640); sets density
+
+
+def run_lammps(args, script, variables, workdir):
+    log = os.path.join(workdir, "log." + script[3:])
+    cmd = shlex.split(args.mpi) + [args.lmp, "-in", os.path.join(HERE, "virtual", script),
+                                    "-log", log, "-screen", "none"]
+    for key, value in variables.items():
+        cmd += ["-var", key, str(value)]
+    result = subprocess.run(cmd, cwd=workdir, capture_output=True, text=True)
+    if result.returncode != 0:
+        tail = open(log).read()[-2000:] if os.path.exists(log) else ""
+        sys.exit(f"mca_calibrate: {' '.join(cmd)} failed:\n{tail}{result.stderr[-2000:]}")
+
+
+def make_packing(args, density, kpack, workdir):
+    data = os.path.join(workdir, "pack.data")
+    run_lammps(args, "in.pack", dict(d=args.diameter, dspread=args.dspread, density=density,
+                                     ncell=args.ncell, phi=args.phi, pstar=args.pstar, seed=args.seed,
+                                     kpack=kpack,
+                                     data=data, common=os.path.join(HERE, "..", "examples",
+                                                                    "common")), workdir)
+    return data
+
+
+def damping(k, density, d):
+    """10 % of critical damping of a bonded pair (as the affine estimate)."""
+    mass = density * math.pi * d**3 / 6.0
+    eta_n = 2.0 * affine.ZETA * math.sqrt(k * mass / 2.0)
+    return eta_n, eta_n * d
+
+
+def coefficient_set(k, chi_ratio, eps_max, density, d, mu):
+    eta_n, eta = damping(k, density, d)
+    return dict(k=k, chi=chi_ratio * k, g=0.25 * k * d, eps_max=eps_max, eta=eta, eta_n=eta_n,
+                mu=mu)
+
+
+def analyse(path):
+    """E, nu, sigma_t of a tension test: fits over the intact part after the start-up transient."""
+    data = np.loadtxt(path)
+    ez, elat, szz, bonded = data[:, 0], data[:, 1], data[:, 2], data[:, 4]
+    peak = int(np.argmax(szz))
+    intact = np.nonzero(bonded < 1.0)[0]
+    first_break = intact[0] if len(intact) else len(ez)
+    window = (np.arange(len(ez)) < first_break) & (ez > 0.25 * ez[max(first_break - 1, 0)])
+    if window.sum() < 5:
+        sys.exit(f"mca_calibrate: {path}: fewer than 5 points before the first bond breaks")
+    young = np.polyfit(ez[window], szz[window], 1)[0]
+    nu = -np.polyfit(ez[window], elat[window], 1)[0]
+    return dict(E=float(young), nu=float(nu), sigma_t=float(szz[peak]), strain_peak=float(ez[peak]))
+
+
+def tension_test(args, data, coeffs, density, E_guess, workdir, tag):
+    rho_bulk = density * PHI_BONDED
+    wave = math.sqrt(E_guess / rho_bulk)
+    length = args.ncell * args.diameter
+    erate = coeffs["eps_max"] * wave / (args.transits * length)   # quasi-static loading
+    out = os.path.join(workdir, f"tension_{tag}.dat")
+    run_lammps(args, "in.tension", dict(data=data, ncell=args.ncell, tol=args.bond_tol,
+                                        erate=erate, strain=args.strain_factor * coeffs["eps_max"],
+                                        out=out, modulus=E_guess, **coeffs), workdir)
+    return analyse(out)
+
+
+def calibrate(args, name, E_t, nu_t, sigma_t, rho_bulk, mu):
+    d = args.diameter
+    density = rho_bulk / PHI_BONDED
+    start = affine.coefficients(E_t, nu_t, sigma_t, rho_bulk)
+    k, chi_ratio, eps_max = start["k"], start["chi"] / start["k"], sigma_t / E_t
+    workdir = os.path.join(args.workdir, name)
+    os.makedirs(workdir, exist_ok=True)
+    data = make_packing(args, density, k, workdir)
+    args.phi_measured = float(open(data + ".phi").read().split()[0])
+    history = []            # (chi/k, x = nu/(1 - 2 nu))
+    E_guess = E_t
+    for it in range(1, args.max_iter + 1):
+        coeffs = coefficient_set(k, chi_ratio, eps_max, density, d, mu)
+        m = tension_test(args, data, coeffs, density, E_guess, workdir, it)
+        errors = (m["E"] / E_t - 1.0, m["nu"] - nu_t, m["sigma_t"] / sigma_t - 1.0)
+        print(f"{name} iteration {it}: k {k:.5g} chi {coeffs['chi']:.5g} eps_max {eps_max:.5g} -> "
+              f"E {m['E']/1e6:.3f} MPa, nu {m['nu']:.3f}, sigma_t {m['sigma_t']/1e3:.3f} kPa "
+              f"(errors {errors[0]:+.1%}, {errors[1]:+.3f}, {errors[2]:+.1%})", flush=True)
+        if abs(errors[0]) <= args.tol_E and abs(errors[1]) <= args.tol_nu \
+                and abs(errors[2]) <= args.tol_sigma:
+            return coeffs, m, it, density
+        history.append((chi_ratio, m["nu"] / (1.0 - 2.0 * m["nu"])))
+        x_t = nu_t / (1.0 - 2.0 * nu_t)
+        if len(history) >= 2 and abs(history[-1][1] - history[-2][1]) > 1e-6:
+            (r0, x0), (r1, x1) = history[-2], history[-1]
+            chi_new = r1 + (x_t - x1) * (r1 - r0) / (x1 - x0)
+        else:   # first step: as if x were proportional to chi/k
+            chi_new = chi_ratio * x_t / max(history[-1][1], 1e-3)
+        chi_ratio = max(chi_new, 0.0)
+        eps_max *= (sigma_t / m["sigma_t"]) * (m["E"] / E_t)
+        k *= E_t / m["E"]
+        E_guess = E_t
+    sys.exit(f"mca_calibrate: {name} did not converge in {args.max_iter} iterations "
+             f"(last E {m['E']:.4g} Pa, nu {m['nu']:.4f}, sigma_t {m['sigma_t']:.4g} Pa)")
+
+
+def read_material(path, name):
+    """Coefficients of material NAME from a material file (its 'material' line)."""
+    for line in open(path):
+        words = line.split("#")[0].split()
+        if len(words) > 2 and words[0] == "material" and words[1] == name:
+            values = dict(zip(words[2::2], (float(v) for v in words[3::2])))
+            return {key: values.get(key, 0.0) for key in
+                    ("k", "eps_max", "chi", "g", "eta", "mu", "eta_n", "density")}
+    sys.exit(f"mca_calibrate: no material {name} in {path}")
+
+
+def verify(args, path, name, targets):
+    """One virtual tension test of a material file's coefficients on this packing (seed, size)."""
+    E_t, nu_t, sigma_t = targets
+    coeffs = read_material(path, name)
+    density = coeffs.pop("density")
+    workdir = os.path.join(args.workdir, f"verify_{name}_{args.seed}_{args.ncell}")
+    os.makedirs(workdir, exist_ok=True)
+    data = make_packing(args, density, coeffs["k"], workdir)
+    m = tension_test(args, data, coeffs, density, E_t, workdir, "verify")
+    errors = (m["E"] / E_t - 1.0, m["nu"] - nu_t, m["sigma_t"] / sigma_t - 1.0)
+    print(f"verify {name} (seed {args.seed}, {args.ncell}^3 cell, {args.transits:g} transits): "
+          f"E {m['E']/1e6:.3f} MPa, nu {m['nu']:.3f}, sigma_t {m['sigma_t']/1e3:.3f} kPa "
+          f"(errors {errors[0]:+.1%}, {errors[1]:+.3f}, {errors[2]:+.1%})")
+    if abs(errors[0]) > args.tol_E or abs(errors[1]) > args.tol_nu \
+            or abs(errors[2]) > args.tol_sigma:
+        sys.exit(f"verify {name}: outside the tolerances E {args.tol_E:.0%}, nu {args.tol_nu}, "
+                 f"sigma_t {args.tol_sigma:.0%}")
+
+
+def material_lines(args, name, targets, coeffs, measured, iterations, density, note):
+    E_t, nu_t, s_t, rho_bulk, mu = targets
+    return [
+        f"# {name}: target E = {E_t/1e6:g} MPa, nu = {nu_t}, sigma_t = {s_t/1e3:g} kPa, "
+        f"bulk density {rho_bulk:g} kg/m^3, mu = {mu}",
+        f"#   {note}" if note else "#",
+        f"#   virtual tension test ({iterations} iterations): E = {measured['E']/1e6:.4g} MPa, "
+        f"nu = {measured['nu']:.4f}, sigma_t = {measured['sigma_t']/1e3:.4g} kPa "
+        f"at strain {measured['strain_peak']:.3g}",
+        f"material {name} k {coeffs['k']:.6g} eps_max {coeffs['eps_max']:.6g} "
+        f"chi {coeffs['chi']:.6g} eta {coeffs['eta']:.6g} g {coeffs['g']:.6g} mu {mu} "
+        f"eta_n {coeffs['eta_n']:.6g} density {density:.6g} diameter {args.diameter:g}",
+        "",
+    ]
+
+
+def cohesionless_lines(args, name, targets, note):
+    """sigma_t / E below the bonding tolerance: no bonds to calibrate, affine contact stiffness."""
+    E_t, nu_t, s_t, rho_bulk, mu = targets
+    c = affine.coefficients(E_t, nu_t, s_t, rho_bulk)
+    density = rho_bulk / PHI_BONDED
+    eta_n, eta = damping(c["k"], density, args.diameter)
+    print(f"{name}: cohesionless (sigma_t/E = {s_t/E_t:.2g} < bonding tolerance "
+          f"{args.bond_tol}): affine estimate, not calibrated")
+    return [
+        f"# {name}: target E = {E_t/1e6:g} MPa, nu = {nu_t}, sigma_t = {s_t/1e3:g} kPa, "
+        f"bulk density {rho_bulk:g} kg/m^3, mu = {mu}",
+        f"#   {note}" if note else "#",
+        "#   COHESIONLESS: sigma_t/E is below the bonding tolerance, so there are no bonds to test;",
+        "#   k, chi, g are the affine estimate of tools/mca_affine_calibration.py, not calibrated.",
+        f"material {name} k {c['k']:.6g} eps_max {c['eps_max']:.6g} chi {c['chi']:.6g} "
+        f"eta {eta:.6g} g {c['g']:.6g} mu {mu} eta_n {eta_n:.6g} density {density:.6g} "
+        f"diameter {args.diameter:g}",
+        "",
+    ]
+
+
+def header(args):
+    return [
+        "# lammps-mca material file (pair_coeff * * file FILE MAT ...), SI units:",
+        "#   k [N/m], eps_max [-], chi [Pa], eta [N s], g [N], mu [-], eta_n [N s/m],",
+        "#   density [kg/m^3] and diameter [m] of one automaton (informational; set them with 'set').",
+        "# Written by tools/mca_calibrate.py from VIRTUAL TENSION TESTS (tools/virtual/in.tension):",
+        f"#   periodic random packing of {args.ncell}^3 mean diameters, d = {args.diameter} m "
+        f"+- {args.dspread:.0%} (uniform),",
+        f"#   confined at {args.pstar:g} k/d (volume fraction {getattr(args, 'phi_measured', PHI_BONDED):.3f}), seed {args.seed}, "
+        f"bonds: mca_bonds create tol "
+        f"{args.bond_tol}, k_t = k/2,",
+        "#   10 % critical normal damping, loading time to the peak "
+        f"{args.transits:g} wave transits of the cell.",
+        f"#   Tolerances: E {args.tol_E:.0%}, nu {args.tol_nu}, sigma_t {args.tol_sigma:.0%}.  "
+        "Use the numbers with the same kind of packing",
+        "#   (examples/common/pack.lmp with the same pstar, spread and bonding tolerance): a lattice",
+        "#   or a looser packing of the same coefficients has other moduli.",
+    ]
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    parser.add_argument("--lmp", required=True, help="lmp_mca (or a LAMMPS with the package)")
+    parser.add_argument("--mpi", default="", help="launcher prefix, e.g. 'mpiexec -np 2'")
+    parser.add_argument("--materials", nargs="*", default=None,
+                        help="materials of tools/mca_affine_calibration.py TARGETS (default: all)")
+    parser.add_argument("--target", nargs=6, action="append", default=[],
+                        metavar=("NAME", "E", "NU", "SIGMA_T", "BULK_DENSITY", "MU"))
+    parser.add_argument("--out", help="material file to write")
+    parser.add_argument("--verify", nargs=5, metavar=("FILE", "NAME", "E", "NU", "SIGMA_T"),
+                        help="instead of calibrating: test material NAME of FILE on this packing "
+                        "and exit 1 unless E, nu, sigma_t are within the tolerances")
+    parser.add_argument("--workdir", default="calibration")
+    parser.add_argument("--diameter", type=float, default=affine.DIAMETER)
+    parser.add_argument("--dspread", type=float, default=0.2)
+    parser.add_argument("--phi", type=float, default=0.58,
+                        help="volume fraction before the confinement (counts the automata)")
+    parser.add_argument("--pstar", type=float, default=1e-3,
+                        help="confining pressure of the packing in units of k/d")
+    parser.add_argument("--ncell", type=int, default=10)
+    parser.add_argument("--seed", type=int, default=4711)
+    parser.add_argument("--bond-tol", type=float, default=1e-4)
+    parser.add_argument("--transits", type=float, default=30.0)
+    parser.add_argument("--strain-factor", type=float, default=1.6,
+                        help="test to this multiple of eps_max (past the peak)")
+    parser.add_argument("--tol-E", type=float, default=0.03)
+    parser.add_argument("--tol-nu", type=float, default=0.01)
+    parser.add_argument("--tol-sigma", type=float, default=0.05)
+    parser.add_argument("--max-iter", type=int, default=10)
+    args = parser.parse_args()
+    args.lmp = os.path.abspath(args.lmp)
+    args.workdir = os.path.abspath(args.workdir)
+    os.makedirs(args.workdir, exist_ok=True)
+    if args.verify:
+        path, name, *targets = args.verify
+        verify(args, path, name, tuple(float(t) for t in targets))
+        return
+    if not args.out:
+        parser.error("--out is required unless --verify is given")
+
+    jobs = []
+    if args.materials is None and not args.target:
+        args.materials = list(affine.TARGETS)
+    for name in args.materials or []:
+        E, nu, st, rho, mu, note = affine.TARGETS[name]
+        jobs.append((name, (E, nu, st, rho, mu), note))
+    for name, *values in args.target:
+        jobs.append((name, tuple(float(v) for v in values), ""))
+
+    lines = []
+    for name, targets, note in jobs:
+        if targets[2] <= targets[0] * args.bond_tol:
+            lines += cohesionless_lines(args, name, targets, note)
+            continue
+        coeffs, measured, iterations, density = calibrate(args, name, *targets)
+        lines += material_lines(args, name, targets, coeffs, measured, iterations, density, note)
+    with open(args.out, "w") as f:
+        f.write("\n".join(header(args) + [""] + lines))
+    print(f"mca_calibrate: wrote {args.out}")
+
+
+if __name__ == "__main__":
+    main()
