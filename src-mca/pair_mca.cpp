@@ -61,11 +61,16 @@ const Keyword *find_keyword(const std::string &word)
   return nullptr;
 }
 
-// parse "key value key value ..." into c; k and eps_max are required
-void parse_coeffs(const std::vector<std::string> &words, size_t first, PairMCA::Coeffs &c,
-                  const std::string &where, LAMMPS *lmp)
+// one "key value" of pair_coeff or a material file, checked against its allowed range
+struct CoeffUpdate {
+  const Keyword *kw;
+  double value;
+};
+
+std::vector<CoeffUpdate> parse_updates(const std::vector<std::string> &words, size_t first,
+                                  const std::string &where, LAMMPS *lmp)
 {
-  bool have_k = false, have_eps = false;
+  std::vector<CoeffUpdate> updates;
   for (size_t w = first; w < words.size(); w += 2) {
     const Keyword *kw = find_keyword(words[w]);
     if (!kw)
@@ -77,12 +82,32 @@ void parse_coeffs(const std::vector<std::string> &words, size_t first, PairMCA::
     if (kw->strictly_positive ? !(value > 0.0) : !(value >= 0.0))
       lmp->error->all(FLERR, "{}: {} must be {} 0, got {}", where, words[w],
                       kw->strictly_positive ? ">" : ">=", words[w + 1]);
-    c.*(kw->member) = value;
-    have_k = have_k || (words[w] == "k");
-    have_eps = have_eps || (words[w] == "eps_max");
+    updates.push_back({kw, value});
   }
-  if (!have_k) lmp->error->all(FLERR, "{}: missing required keyword k", where);
-  if (!have_eps) lmp->error->all(FLERR, "{}: missing required keyword eps_max", where);
+  return updates;
+}
+
+bool updates_have(const std::vector<CoeffUpdate> &updates, const char *name)
+{
+  for (const CoeffUpdate &u : updates)
+    if (strcmp(u.kw->name, name) == 0) return true;
+  return false;
+}
+
+void apply_updates(const std::vector<CoeffUpdate> &updates, PairMCA::Coeffs &c)
+{
+  for (const CoeffUpdate &u : updates) c.*(u.kw->member) = u.value;
+}
+
+// parse "key value key value ..." into c; k and eps_max are required
+void parse_coeffs(const std::vector<std::string> &words, size_t first, PairMCA::Coeffs &c,
+                  const std::string &where, LAMMPS *lmp)
+{
+  const std::vector<CoeffUpdate> updates = parse_updates(words, first, where, lmp);
+  if (!updates_have(updates, "k")) lmp->error->all(FLERR, "{}: missing required keyword k", where);
+  if (!updates_have(updates, "eps_max"))
+    lmp->error->all(FLERR, "{}: missing required keyword eps_max", where);
+  apply_updates(updates, c);
 }
 
 inline Vec3 vec(const double *a)
@@ -193,7 +218,7 @@ void PairMCA::coeff(int narg, char **arg)
     read_material_file(narg, arg);
     return;
   }
-  if (narg < 6)
+  if (narg < 4)
     error->all(FLERR,
                "pair_coeff mca: expected 'I J k K eps_max E [keyword value ...]', "
                "got {} arguments",
@@ -202,9 +227,23 @@ void PairMCA::coeff(int narg, char **arg)
   utils::bounds(FLERR, arg[0], 1, atom->ntypes, ilo, ihi, error);
   utils::bounds(FLERR, arg[1], 1, atom->ntypes, jlo, jhi, error);
   std::vector<std::string> words(arg, arg + narg);
-  Coeffs c{0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
-  parse_coeffs(words, 2, c, "pair_coeff mca", lmp);
-  set_coeffs(ilo, ihi, jlo, jhi, c);
+  const std::vector<CoeffUpdate> updates = parse_updates(words, 2, "pair_coeff mca", lmp);
+  const bool complete = updates_have(updates, "k") && updates_have(updates, "eps_max");
+  // a pair given before keeps the coefficients not named again (pair_coeff 2 2 eps_max 0.05)
+  int count = 0;
+  for (int i = ilo; i <= ihi; i++)
+    for (int j = MAX(jlo, i); j <= jhi; j++) {
+      if (!given[i][j] && !complete)
+        error->all(FLERR,
+                   "pair_coeff mca: types {} {} have no coefficients yet: missing required "
+                   "keyword {}",
+                   i, j, updates_have(updates, "k") ? "eps_max" : "k");
+      Coeffs c = given[i][j] ? param[i][j] : Coeffs{0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+      apply_updates(updates, c);
+      set_coeffs(i, i, j, j, c);
+      count++;
+    }
+  if (count == 0) error->all(FLERR, "pair_coeff mca: no type pair in the given ranges");
 }
 
 /* ---------------------------------------------------------------------- */

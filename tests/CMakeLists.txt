@@ -135,13 +135,14 @@ endfunction()
 # pair_style mca / pair_coeff / material files / mca_bonds: bad input named in the error
 foreach(np 1 2)
   set(cases
-      "coeff|1 1 eps_max 0.1 chi 5|pair_coeff mca: missing required keyword k"
+      "coeff|1 1 eps_max 0.1 chi 5|pair_coeff mca: types 1 1 have no coefficients yet: missing required keyword k"
+      "coeff|1 1 k 10|pair_coeff mca: types 1 1 have no coefficients yet: missing required keyword eps_max"
       "coeff|1 1 k -1 eps_max 0.1|pair_coeff mca: k must be > 0, got -1"
       "coeff|1 1 k 10 eps_max 0|pair_coeff mca: eps_max must be > 0, got 0"
       "coeff|1 1 k 10 eps_max 0.1 chi -2|pair_coeff mca: chi must be >= 0, got -2"
       "coeff|1 1 k 10 eps_max 0.1 foo 3|pair_coeff mca: unknown keyword 'foo'"
       "coeff|1 1 k 10 eps_max 0.1 chi|pair_coeff mca: keyword chi needs a value"
-      "coeff|1 1 k 10|pair_coeff mca: expected 'I J k K eps_max E"
+      "coeff|1 1|pair_coeff mca: expected 'I J k K eps_max E"
       "coeff|1 3 k 10 eps_max 0.1|Numeric index 3 is out of bounds"
       "coeff|* * file ../../potentials/soil.mca granite|material 'granite' [(]type 1[)] not in"
       "coeff|* * file nosuchfile.mca clay|pair_coeff mca file: cannot open 'nosuchfile.mca'"
@@ -164,23 +165,33 @@ endforeach()
 mca_add_cli_test(pair_timestep_warning 1 0 "^WARNING: pair_style mca: timestep 0.1 exceeds 0.0321"
                  -in pair_case.in -var dt 0.1)
 
-# the main example at two rates: the extensometer modulus of the free specimen against the
-# clay set's calibrated 10 MPa (periodic virtual test).  The free specimen measures 11.6-11.9 MPa
-# (rates 0.0375-0.6/s, glued or laterally free platens): a +16-19 % offset that is not yet
-# explained (see examples/uniaxial/README.md); 25 % bounds it with the seed-to-seed spread.
+# the main example at two rates: the extensometer modulus of the free specimen in compression
+# against the clay set's 10 MPa, calibrated in tension on the same kind of specimen.  Over four
+# packings (seeds 4711, 11, 22, 33) compression gives 8.8-10.0 MPa (mean -6 %): 15 %.
 add_test(NAME example.uniaxial
-         COMMAND sh -c "MCA_PLOT_ARGS='--check-modulus 10e6 0.25' ${CMAKE_SOURCE_DIR}/examples/uniaxial/run.sh $<TARGET_FILE:lmp_mca> -log none -screen none")
+         COMMAND sh -c "MCA_PLOT_ARGS='--check-modulus 10e6 0.15' ${CMAKE_SOURCE_DIR}/examples/uniaxial/run.sh $<TARGET_FILE:lmp_mca> -log none -screen none")
 set_tests_properties(example.uniaxial PROPERTIES LABELS "example" TIMEOUT 600
                      WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} ENVIRONMENT "${MCA_TEST_ENV}")
 
-# the calibration helper: calibrate clay on a small periodic packing (8^3 mean diameters), then
-# test the written coefficients on another packing (seed 2) loaded twice as slowly.  The
-# tolerances are about twice the seed-to-seed spread measured on 10^3 cells (E +-2.5 %,
-# nu +-0.01, sigma_t +-3 %): a quasi-static, packing-independent calibration passes.
+# the calibration helper: calibrate clay on a small specimen (8 x 8 x 16 mean diameters), then
+# test the written coefficients on another packing (seed 2) loaded twice as slowly.  Free
+# specimens of this size differ from packing to packing by about E 4 %, nu 0.02, sigma_t 6 %
+# (one standard deviation, seeds 4711, 2, 11): tolerances of 2.5-3 of them.
 add_test(NAME tools.calibrate
-         COMMAND sh -c "rm -rf calib && /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tools/mca_calibrate.py --lmp $<TARGET_FILE:lmp_mca> --materials clay --ncell 8 --workdir calib --out calib/clay.mca && /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tools/mca_calibrate.py --lmp $<TARGET_FILE:lmp_mca> --ncell 8 --seed 2 --transits 60 --workdir calib --tol-E 0.10 --tol-nu 0.03 --tol-sigma 0.10 --verify calib/clay.mca clay 10e6 0.4 8e3")
+         COMMAND sh -c "rm -rf calib && /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tools/mca_calibrate.py --lmp $<TARGET_FILE:lmp_mca> --materials clay --ncell 8 --workdir calib --out calib/clay.mca && /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tools/mca_calibrate.py --lmp $<TARGET_FILE:lmp_mca> --ncell 8 --seed 2 --transits 60 --workdir calib --tol-E 0.12 --tol-nu 0.06 --tol-sigma 0.15 --verify calib/clay.mca clay 10e6 0.4 8e3")
 set_tests_properties(tools.calibrate PROPERTIES LABELS "example" TIMEOUT 600
                      WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} ENVIRONMENT "${MCA_TEST_ENV}")
+
+# the Brazilian disc: centre stresses of the elastic stage against Hondros's solution for the
+# loaded arcs (two packings: within -10 % and +6 %; the central cylinder holds ~50 automata and
+# the rigid caps do not load the arcs uniformly: 15 %), and the splitting stress against the
+# maximum tensile strain criterion with the calibrated sigma_t and nu (-7 % and -18 %: a
+# continuum estimate for a discrete network: 25 %)
+add_test(NAME example.brazilian
+         COMMAND sh -c "MCA_PLOT_ARGS='--check 0.15 0.25' ${CMAKE_SOURCE_DIR}/examples/brazilian/run.sh $<TARGET_FILE:lmp_mca> -log none -screen none")
+set_tests_properties(example.brazilian PROPERTIES LABELS "example" TIMEOUT 900
+                     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/brazilian ENVIRONMENT "${MCA_TEST_ENV}")
+file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/brazilian)
 
 mca_add_gtest(test_fix_lbe_d3q19 test_fix_lbe_d3q19.cpp)
 set_tests_properties(test_fix_lbe_d3q19.np1 PROPERTIES FIXTURES_SETUP lbe_vortex)

@@ -97,6 +97,31 @@ class PairMCATest : public MCATest::LammpsTest {
 };
 
 /* ----------------------------------------------------------------------
+   pair_coeff on a pair given before changes only the keywords it names (a stronger zone of
+   the same material: pair_coeff 2 2 eps_max X); the bond then survives a strain between the
+   old and the new eps_max, and an omitted k on a new pair is an error (CLI cases)
+------------------------------------------------------------------------- */
+
+TEST_F(PairMCATest, PairCoeffOnGivenPairChangesOnlyNamedKeywords)
+{
+  make_dimer(1.0, "k 100 eps_max 0.05 chi 7 g 3 mu 0.4");
+  command("pair_coeff 1 1 eps_max 0.2");
+  auto *pair = dynamic_cast<PairMCA *>(lmp->force->pair);
+  const PairMCA::Coeffs &c = pair->coeffs(1, 1);
+  EXPECT_EQ(c.k, 100.0);
+  EXPECT_EQ(c.eps_max, 0.2);
+  EXPECT_EQ(c.chi, 7.0);
+  EXPECT_EQ(c.g, 3.0);
+  EXPECT_EQ(c.mu, 0.4);
+  // stretched to 10 % (past the old eps_max, within the new one) the bond holds
+  commands({"set atom 2 x 1.1", "run 0"});
+  EXPECT_EQ(bonded_entries(1), 1);
+  // Hooke k (r - r0) plus the volume force -(P_1 A + P_2 A)/r0, P = -chi (r - r0)/(3 r0)
+  const double hooke = 100.0 * 0.1, volume = 2.0 * 7.0 * (0.1 / 3.0) * (2.0 * MY_PI / 8.0);
+  EXPECT_NEAR(fx_of(1), hooke + volume, 1e-12 * hooke);
+}
+
+/* ----------------------------------------------------------------------
    the central force of a bond is exactly k (r - r0), attractive in tension
 ------------------------------------------------------------------------- */
 

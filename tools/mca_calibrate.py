@@ -3,12 +3,14 @@
 
 For each material, from its target Young's modulus E, Poisson ratio nu and tensile strength
 sigma_t, this script
-  1. packs a periodic cube of polydisperse automata (tools/virtual/in.pack: random insertion,
-     frictionless compression, confinement at the pressure pstar k/d, relaxation),
-  2. runs a virtual uniaxial tension test of the bonded packing (tools/virtual/in.tension:
-     the box is stretched along z, a barostat keeps the lateral stresses at zero) and measures
-     E (slope of stress vs strain before the first bond breaks), nu (minus the lateral over the
-     axial strain in the same range) and sigma_t (the peak stress),
+  1. packs a periodic box (ncell x ncell x 2 ncell mean diameters) of polydisperse automata
+     (tools/virtual/in.pack: random insertion, frictionless compression, confinement at the
+     pressure pstar k/d, relaxation),
+  2. cuts it open into a free specimen, bonds it and pulls it apart between two glued platens
+     (tools/virtual/in.tension, examples/common/specimen.lmp, the same specimen as
+     examples/uniaxial) and measures with extensometers on its middle half E (slope of stress
+     vs strain before the first bond breaks) and nu (the lateral contraction over the axial strain in
+     the same range), and sigma_t (the peak stress),
   3. updates the coefficients and repeats until all three are within tolerance:
        nu depends only on the ratio chi/k (at the fixed k_t = k/2): secant on lambda/mu-like
           x = nu/(1 - 2 nu), which is close to linear in chi/k (the affine estimate is linear);
@@ -36,6 +38,8 @@ sys.path.insert(0, HERE)
 import mca_affine_calibration as affine  # noqa: E402
 
 PHI_BONDED = 0.635   # volume fraction of the confined packing (measured: 0.633-0.640); sets density
+ASPECT = 2.0         # height / width of the tension specimen
+COMMON = os.path.join(HERE, "..", "examples", "common")
 
 
 def run_lammps(args, script, variables, workdir):
@@ -54,9 +58,8 @@ def make_packing(args, density, kpack, workdir):
     data = os.path.join(workdir, "pack.data")
     run_lammps(args, "in.pack", dict(d=args.diameter, dspread=args.dspread, density=density,
                                      ncell=args.ncell, phi=args.phi, pstar=args.pstar, seed=args.seed,
-                                     kpack=kpack,
-                                     data=data, common=os.path.join(HERE, "..", "examples",
-                                                                    "common")), workdir)
+                                     aspect=ASPECT, kpack=kpack, data=data, common=COMMON),
+               workdir)
     return data
 
 
@@ -74,29 +77,32 @@ def coefficient_set(k, chi_ratio, eps_max, density, d, mu):
 
 
 def analyse(path):
-    """E, nu, sigma_t of a tension test: fits over the intact part after the start-up transient."""
+    """E, nu, sigma_t of a tension test (examples/common/specimen.lmp columns, compression > 0):
+    extensometer fits over the intact part after the smooth start, the peak tensile stress."""
     data = np.loadtxt(path)
-    ez, elat, szz, bonded = data[:, 0], data[:, 1], data[:, 2], data[:, 4]
-    peak = int(np.argmax(szz))
-    intact = np.nonzero(bonded < 1.0)[0]
-    first_break = intact[0] if len(intact) else len(ez)
-    window = (np.arange(len(ez)) < first_break) & (ez > 0.25 * ez[max(first_break - 1, 0)])
+    stress, bonded, axial, lateral = -data[:, 1], data[:, 2], -data[:, 3], -data[:, 4]
+    peak = int(np.argmax(stress))
+    broken = np.nonzero(bonded < 1.0)[0]
+    first_break = broken[0] if len(broken) else len(axial)
+    window = (np.arange(len(axial)) < first_break) & \
+        (axial > 0.25 * axial[max(first_break - 1, 0)])
     if window.sum() < 5:
         sys.exit(f"mca_calibrate: {path}: fewer than 5 points before the first bond breaks")
-    young = np.polyfit(ez[window], szz[window], 1)[0]
-    nu = -np.polyfit(ez[window], elat[window], 1)[0]
-    return dict(E=float(young), nu=float(nu), sigma_t=float(szz[peak]), strain_peak=float(ez[peak]))
+    young = np.polyfit(axial[window], stress[window], 1)[0]
+    nu = np.polyfit(axial[window], lateral[window], 1)[0]
+    return dict(E=float(young), nu=float(nu), sigma_t=float(stress[peak]),
+                strain_peak=float(axial[peak]))
 
 
 def tension_test(args, data, coeffs, density, E_guess, workdir, tag):
-    rho_bulk = density * PHI_BONDED
-    wave = math.sqrt(E_guess / rho_bulk)
-    length = args.ncell * args.diameter
-    erate = coeffs["eps_max"] * wave / (args.transits * length)   # quasi-static loading
+    wave = math.sqrt(E_guess / (density * PHI_BONDED))
+    height = ASPECT * args.ncell * args.diameter
+    erate = coeffs["eps_max"] * wave / (args.transits * height)   # quasi-static loading
     out = os.path.join(workdir, f"tension_{tag}.dat")
-    run_lammps(args, "in.tension", dict(data=data, ncell=args.ncell, tol=args.bond_tol,
-                                        erate=erate, strain=args.strain_factor * coeffs["eps_max"],
-                                        out=out, modulus=E_guess, **coeffs), workdir)
+    run_lammps(args, "in.tension", dict(data=data, common=COMMON, d=args.diameter,
+                                        density=density, tol=args.bond_tol, erate=erate,
+                                        strain_max=args.strain_factor * coeffs["eps_max"],
+                                        wave=wave, out=out, **coeffs), workdir)
     return analyse(out)
 
 
@@ -209,17 +215,17 @@ def header(args):
         "#   k [N/m], eps_max [-], chi [Pa], eta [N s], g [N], mu [-], eta_n [N s/m],",
         "#   density [kg/m^3] and diameter [m] of one automaton (informational; set them with 'set').",
         "# Written by tools/mca_calibrate.py from VIRTUAL TENSION TESTS (tools/virtual/in.tension):",
-        f"#   periodic random packing of {args.ncell}^3 mean diameters, d = {args.diameter} m "
-        f"+- {args.dspread:.0%} (uniform),",
-        f"#   confined at {args.pstar:g} k/d (volume fraction {getattr(args, 'phi_measured', PHI_BONDED):.3f}), seed {args.seed}, "
-        f"bonds: mca_bonds create tol "
-        f"{args.bond_tol}, k_t = k/2,",
-        "#   10 % critical normal damping, loading time to the peak "
-        f"{args.transits:g} wave transits of the cell.",
+        f"#   a free specimen of {args.ncell} x {args.ncell} x {ASPECT * args.ncell:g} mean diameters "
+        "cut from a periodic random packing,",
+        f"#   d = {args.diameter} m +- {args.dspread:.0%} (uniform), confined at {args.pstar:g} k/d "
+        f"(volume fraction {getattr(args, 'phi_measured', PHI_BONDED):.3f}), seed {args.seed},",
+        f"#   bonds: mca_bonds create tol {args.bond_tol}, k_t = k/2, 10 % critical normal damping,",
+        f"#   glued platens, extensometers on the middle half, loading time to the peak "
+        f"{args.transits:g} wave transits.",
         f"#   Tolerances: E {args.tol_E:.0%}, nu {args.tol_nu}, sigma_t {args.tol_sigma:.0%}.  "
-        "Use the numbers with the same kind of packing",
-        "#   (examples/common/pack.lmp with the same pstar, spread and bonding tolerance): a lattice",
-        "#   or a looser packing of the same coefficients has other moduli.",
+        "Use the numbers with the same kind of specimen",
+        "#   (examples/common/pack.lmp and specimen.lmp, same pstar, spread and bonding tolerance): a",
+        "#   lattice, a looser packing or a periodic cell of the same coefficients has other moduli.",
     ]
 
 
