@@ -146,7 +146,7 @@ foreach(np 1 2)
       "coeff|1 3 k 10 eps_max 0.1|Numeric index 3 is out of bounds"
       "coeff|* * file ../../potentials/soil.mca granite|material 'granite' [(]type 1[)] not in"
       "coeff|* * file nosuchfile.mca clay|pair_coeff mca file: cannot open 'nosuchfile.mca'"
-      "coeff|* * file ../../potentials/soil.mca clay|mca_bonds create: tol 0.01 must be < eps_max 0.000716"
+      "coeff|* * file ../../potentials/soil.mca clay|mca_bonds create: tol 0.01 must be < eps_max 0.000858"
       "coeff|* * file data/bad_material.mca clay|pair_coeff mca file data/bad_material.mca line 2: k must be > 0, got 0"
       "style|sphere|mca_bonds requires atom_style mca"
       "vel|no|pair_style mca requires ghost velocities: use comm_modify vel yes"
@@ -182,13 +182,14 @@ add_test(NAME tools.calibrate
 set_tests_properties(tools.calibrate PROPERTIES LABELS "example" TIMEOUT 600
                      WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} ENVIRONMENT "${MCA_TEST_ENV}")
 
-# the Brazilian disc: centre stresses of the elastic stage against Hondros's solution for the
-# loaded arcs (two packings: within -10 % and +6 %; the central cylinder holds ~50 automata and
-# the rigid caps do not load the arcs uniformly: 15 %), and the splitting stress against the
-# maximum tensile strain criterion with the calibrated sigma_t and nu (-7 % and -18 %: a
-# continuum estimate for a discrete network: 25 %)
+# the Brazilian disc: mean stresses over the central cylinder (radius D/4) in the elastic stage
+# against Hondros's arc-load solution averaged over the same cylinder; three packings (seeds
+# 4711, 11, 22) scatter both components by up to 4.7 % of |sigma_zz| (the heterogeneity of a
+# ~500-automaton region): 10 %.  The splitting stress against the maximum tensile strain
+# criterion with the calibrated sigma_t and nu: -7, -18, -15 %, a continuum estimate for a
+# discrete network: 25 %.
 add_test(NAME example.brazilian
-         COMMAND sh -c "MCA_PLOT_ARGS='--check 0.15 0.25' ${CMAKE_SOURCE_DIR}/examples/brazilian/run.sh $<TARGET_FILE:lmp_mca> -log none -screen none")
+         COMMAND sh -c "MCA_PLOT_ARGS='--check 0.10 0.25' ${CMAKE_SOURCE_DIR}/examples/brazilian/run.sh $<TARGET_FILE:lmp_mca> -log none -screen none")
 set_tests_properties(example.brazilian PROPERTIES LABELS "example" TIMEOUT 900
                      WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/brazilian ENVIRONMENT "${MCA_TEST_ENV}")
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/brazilian)
