@@ -165,20 +165,44 @@ endforeach()
 mca_add_cli_test(pair_timestep_warning 1 0 "^WARNING: pair_style mca: timestep 0.1 exceeds 0.0321"
                  -in pair_case.in -var dt 0.1)
 
+# an example run by its run.sh in build/tests/NAME-dir: the normal and 2025 builds run it at its
+# default size with the physics check given by CHECK_ENV; the sanitizer build runs it at a
+# reduced size (SAN_ENV, SAN_ARGS) as a memory/UB smoke test without the check (10x slower there)
+function(mca_add_example name dir check_env san_env san_args timeout)
+  if(NOT MCA_SANITIZE)
+    set(env "${check_env}")
+    set(args "")
+  else()
+    set(env "${san_env}")
+    set(args "${san_args}")
+  endif()
+  file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/${dir})
+  add_test(NAME ${name}
+           COMMAND sh -c "${env} ${CMAKE_SOURCE_DIR}/examples/${dir}/run.sh $<TARGET_FILE:lmp_mca> -log none -screen none ${args}")
+  set_tests_properties(${name} PROPERTIES LABELS "example" TIMEOUT ${timeout}
+                       WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/${dir}
+                       ENVIRONMENT "${MCA_TEST_ENV}")
+endfunction()
+
 # the main example at two rates: the extensometer modulus of the free specimen in compression
 # against the clay set's 10 MPa, calibrated in tension on the same kind of specimen.  Over four
 # packings (seeds 4711, 11, 22, 33) compression gives 8.8-10.0 MPa (mean -6 %): 15 %.
-add_test(NAME example.uniaxial
-         COMMAND sh -c "MCA_PLOT_ARGS='--check-modulus 10e6 0.15' ${CMAKE_SOURCE_DIR}/examples/uniaxial/run.sh $<TARGET_FILE:lmp_mca> -log none -screen none")
-set_tests_properties(example.uniaxial PROPERTIES LABELS "example" TIMEOUT 600
-                     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} ENVIRONMENT "${MCA_TEST_ENV}")
+mca_add_example(example.uniaxial uniaxial "MCA_PLOT_ARGS='--check-modulus 10e6 0.15'"
+                "MCA_RATES=0.6" "-var nx 6 -var nz 12 -var strain 0.002" 600)
 
 # the calibration helper: calibrate clay on a small specimen (8 x 8 x 16 mean diameters), then
 # test the written coefficients on another packing (seed 2) loaded twice as slowly.  Free
 # specimens of this size differ from packing to packing by about E 4 %, nu 0.02, sigma_t 6 %
 # (one standard deviation, seeds 4711, 2, 11): tolerances of 2.5-3 of them.
+if(NOT MCA_SANITIZE)
+  set(MCA_CALIB_ARGS "--ncell 8")
+  set(MCA_VERIFY_ARGS "--ncell 8 --seed 2 --transits 60 --tol-E 0.12 --tol-nu 0.06 --tol-sigma 0.15")
+else()
+  set(MCA_CALIB_ARGS "--ncell 5 --transits 10 --tol-E 1 --tol-nu 1 --tol-sigma 1")
+  set(MCA_VERIFY_ARGS "--ncell 5 --seed 2 --transits 10 --tol-E 1 --tol-nu 1 --tol-sigma 1")
+endif()
 add_test(NAME tools.calibrate
-         COMMAND sh -c "rm -rf calib && /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tools/mca_calibrate.py --lmp $<TARGET_FILE:lmp_mca> --materials clay --ncell 8 --workdir calib --out calib/clay.mca && /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tools/mca_calibrate.py --lmp $<TARGET_FILE:lmp_mca> --ncell 8 --seed 2 --transits 60 --workdir calib --tol-E 0.12 --tol-nu 0.06 --tol-sigma 0.15 --verify calib/clay.mca clay 10e6 0.4 8e3")
+         COMMAND sh -c "rm -rf calib && /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tools/mca_calibrate.py --lmp $<TARGET_FILE:lmp_mca> --materials clay ${MCA_CALIB_ARGS} --workdir calib --out calib/clay.mca && /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tools/mca_calibrate.py --lmp $<TARGET_FILE:lmp_mca> ${MCA_VERIFY_ARGS} --workdir calib --verify calib/clay.mca clay 10e6 0.4 8e3")
 set_tests_properties(tools.calibrate PROPERTIES LABELS "example" TIMEOUT 600
                      WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} ENVIRONMENT "${MCA_TEST_ENV}")
 
@@ -188,11 +212,13 @@ set_tests_properties(tools.calibrate PROPERTIES LABELS "example" TIMEOUT 600
 # ~500-automaton region): 10 %.  The splitting stress against the maximum tensile strain
 # criterion with the calibrated sigma_t and nu: -7, -18, -15 %, a continuum estimate for a
 # discrete network: 25 %.
-add_test(NAME example.brazilian
-         COMMAND sh -c "MCA_PLOT_ARGS='--check 0.10 0.25' ${CMAKE_SOURCE_DIR}/examples/brazilian/run.sh $<TARGET_FILE:lmp_mca> -log none -screen none")
-set_tests_properties(example.brazilian PROPERTIES LABELS "example" TIMEOUT 900
-                     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/brazilian ENVIRONMENT "${MCA_TEST_ENV}")
-file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/brazilian)
+mca_add_example(example.brazilian brazilian "MCA_PLOT_ARGS='--check 0.10 0.25'"
+                "" "-var nd 12 -var nt 3 -var squeeze 0.003" 900)
+
+# tillage (first version): the peak draught within a factor 2.5 of the plane-strain wedge model
+# (measured 1.9): a smoke test of the example, not a validation (see its README)
+mca_add_example(example.tillage tillage "MCA_PLOT_ARGS='--check 2.5'"
+                "" "-var nx 16 -var nz 8 -var ndepth 3 -var travel 2" 900)
 
 mca_add_gtest(test_fix_lbe_d3q19 test_fix_lbe_d3q19.cpp)
 set_tests_properties(test_fix_lbe_d3q19.np1 PROPERTIES FIXTURES_SETUP lbe_vortex)
