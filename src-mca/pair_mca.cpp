@@ -68,7 +68,7 @@ struct CoeffUpdate {
 };
 
 std::vector<CoeffUpdate> parse_updates(const std::vector<std::string> &words, size_t first,
-                                  const std::string &where, LAMMPS *lmp)
+                                       const std::string &where, LAMMPS *lmp)
 {
   std::vector<CoeffUpdate> updates;
   for (size_t w = first; w < words.size(); w += 2) {
