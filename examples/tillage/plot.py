@@ -71,13 +71,15 @@ travel, draught, bonded = data[:, 1], data[:, 2], data[:, 4]
 peak = int(np.argmax(draught))
 after = travel > travel[peak]
 mean_after = draught[after].mean() if after.any() else float("nan")
+mean_all = draught[travel > 0].mean()
 print(f"MCA clay: q_u {args.qu/1e3:.1f} kPa, sigma_t {args.sigma_t/1e3:.2f} kPa -> c = {c/1e3:.2f} "
       f"kPa, phi = {math.degrees(phi):.1f} deg; blade friction delta = {math.degrees(delta):.1f} "
       f"deg, depth {100*depth:.1f} cm, speed {speed:g} m/s")
 print(f"wedge model: draught {model:.0f} N/m (failure plane at {math.degrees(beta):.1f} deg, "
       f"rupture distance {100*depth/math.tan(beta):.1f} cm; Rankine smooth blade {rankine:.0f} N/m)")
 print(f"MCA: peak draught {draught[peak]:.0f} N/m at travel {1e3*travel[peak]:.1f} mm "
-      f"(ratio to the model {draught[peak]/model:.2f}); mean after the peak {mean_after:.0f} N/m; "
+      f"(ratio to the model {draught[peak]/model:.2f}); mean over the travel {mean_all:.0f} N/m, "
+      f"after the peak {mean_after:.0f} N/m; "
       f"bonds intact at the end {100*bonded[-1]:.0f} %")
 
 fig, ax = plt.subplots(figsize=(7, 4))
