@@ -8,4 +8,4 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 run="$root/build/examples/uniaxial"
 mkdir -p "$run" && cd "$run"
 "$root/examples/uniaxial/run.sh" "$root/build/lmp_mca" "$@"
-echo "example: results in $run (stress_strain.png, uniaxial.*.png, log.lammps)"
+echo "example: results in $run (stress_strain.png, uniaxial_*.png)"
