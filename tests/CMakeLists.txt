@@ -168,14 +168,16 @@ mca_add_cli_test(pair_timestep_warning 1 0 "^WARNING: pair_style mca: timestep 0
 # an example run by its run.sh in build/tests/NAME-dir: the normal and 2025 builds run it at its
 # default size with the physics check given by CHECK_ENV; the sanitizer build runs it at a
 # reduced size (SAN_ENV, SAN_ARGS) as a memory/UB smoke test without the check (10x slower there)
-function(mca_add_example name dir check_env san_env san_args timeout)
+macro(mca_by_build out normal sanitize)
   if(NOT MCA_SANITIZE)
-    set(env "${check_env}")
-    set(args "")
+    set(${out} "${normal}")
   else()
-    set(env "${san_env}")
-    set(args "${san_args}")
+    set(${out} "${sanitize}")
   endif()
+endmacro()
+function(mca_add_example name dir check_env san_env san_args timeout)
+  mca_by_build(env "${check_env}" "${san_env}")
+  mca_by_build(args "" "${san_args}")
   file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/${dir})
   add_test(NAME ${name}
            COMMAND sh -c "${env} ${CMAKE_SOURCE_DIR}/examples/${dir}/run.sh $<TARGET_FILE:lmp_mca> -log none -screen none ${args}")
@@ -194,13 +196,9 @@ mca_add_example(example.uniaxial uniaxial "MCA_PLOT_ARGS='--check-modulus 10e6 0
 # test the written coefficients on another packing (seed 2) loaded twice as slowly.  Free
 # specimens of this size differ from packing to packing by about E 4 %, nu 0.02, sigma_t 6 %
 # (one standard deviation, seeds 4711, 2, 11): tolerances of 2.5-3 of them.
-if(NOT MCA_SANITIZE)
-  set(MCA_CALIB_ARGS "--ncell 8")
-  set(MCA_VERIFY_ARGS "--ncell 8 --seed 2 --transits 60 --tol-E 0.12 --tol-nu 0.06 --tol-sigma 0.15")
-else()
-  set(MCA_CALIB_ARGS "--ncell 5 --transits 10 --tol-E 1 --tol-nu 1 --tol-sigma 1")
-  set(MCA_VERIFY_ARGS "--ncell 5 --seed 2 --transits 10 --tol-E 1 --tol-nu 1 --tol-sigma 1")
-endif()
+mca_by_build(MCA_CALIB_ARGS "--ncell 8" "--ncell 5 --transits 10 --tol-E 1 --tol-nu 1 --tol-sigma 1")
+mca_by_build(MCA_VERIFY_ARGS "--ncell 8 --seed 2 --transits 60 --tol-E 0.12 --tol-nu 0.06 --tol-sigma 0.15"
+             "--ncell 5 --seed 2 --transits 10 --tol-E 1 --tol-nu 1 --tol-sigma 1")
 add_test(NAME tools.calibrate
          COMMAND sh -c "rm -rf calib && /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tools/mca_calibrate.py --lmp $<TARGET_FILE:lmp_mca> --materials clay ${MCA_CALIB_ARGS} --workdir calib --out calib/clay.mca && /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tools/mca_calibrate.py --lmp $<TARGET_FILE:lmp_mca> ${MCA_VERIFY_ARGS} --workdir calib --verify calib/clay.mca clay 10e6 0.4 8e3")
 set_tests_properties(tools.calibrate PROPERTIES LABELS "example" TIMEOUT 600

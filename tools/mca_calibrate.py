@@ -116,10 +116,9 @@ def calibrate(args, name, E_t, nu_t, sigma_t, rho_bulk, mu):
     data = make_packing(args, density, k, workdir)
     args.phi_measured = float(open(data + ".phi").read().split()[0])
     history = []            # (chi/k, x = nu/(1 - 2 nu))
-    E_guess = E_t
     for it in range(1, args.max_iter + 1):
         coeffs = coefficient_set(k, chi_ratio, eps_max, density, d, mu)
-        m = tension_test(args, data, coeffs, density, E_guess, workdir, it)
+        m = tension_test(args, data, coeffs, density, E_t, workdir, it)
         errors = (m["E"] / E_t - 1.0, m["nu"] - nu_t, m["sigma_t"] / sigma_t - 1.0)
         print(f"{name} iteration {it}: k {k:.5g} chi {coeffs['chi']:.5g} eps_max {eps_max:.5g} -> "
               f"E {m['E']/1e6:.3f} MPa, nu {m['nu']:.3f}, sigma_t {m['sigma_t']/1e3:.3f} kPa "
@@ -137,7 +136,6 @@ def calibrate(args, name, E_t, nu_t, sigma_t, rho_bulk, mu):
         chi_ratio = max(chi_new, 0.0)
         eps_max *= (sigma_t / m["sigma_t"]) * (m["E"] / E_t)
         k *= E_t / m["E"]
-        E_guess = E_t
     sys.exit(f"mca_calibrate: {name} did not converge in {args.max_iter} iterations "
              f"(last E {m['E']:.4g} Pa, nu {m['nu']:.4f}, sigma_t {m['sigma_t']:.4g} Pa)")
 
