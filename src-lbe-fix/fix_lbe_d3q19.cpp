@@ -117,6 +117,16 @@ FixLbeD3Q19::FixLbeD3Q19(LAMMPS *lmp, int narg, char **arg)
       else
         error->all(FLERR, "fix lbe_d3q19: couple must be none, psm or drag, got {}", arg[iarg + 1]);
       iarg += 2;
+    } else if (kw == "pressure") {
+      if (iarg + 1 >= narg) error->all(FLERR, "fix lbe_d3q19: keyword pressure needs yes or no");
+      if (strcmp(arg[iarg + 1], "yes") == 0)
+        drag_pressure = 1;
+      else if (strcmp(arg[iarg + 1], "no") == 0)
+        drag_pressure = 0;
+      else
+        error->all(FLERR, "fix lbe_d3q19: pressure must be yes or no, got {}", arg[iarg + 1]);
+      pressure_given = true;
+      iarg += 2;
     } else if (kw == "subcells") {
       if (iarg + 1 >= narg) error->all(FLERR, "fix lbe_d3q19: keyword subcells needs a value");
       psm_subcells = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
@@ -135,12 +145,16 @@ FixLbeD3Q19::FixLbeD3Q19(LAMMPS *lmp, int narg, char **arg)
     } else {
       error->all(FLERR,
                  "fix lbe_d3q19: unknown keyword '{}' (allowed: dx rho nu nevery force wall "
-                 "collision couple subcells vtk)",
+                 "collision couple subcells pressure vtk)",
                  kw);
     }
   }
   if (dx == 0.0 || rho0 == 0.0 || nu == 0.0)
     error->all(FLERR, "fix lbe_d3q19: dx, rho and nu are required");
+  if (pressure_given && couple != COUPLE_DRAG)
+    error->all(FLERR,
+               "fix lbe_d3q19: keyword pressure applies to couple drag only (couple psm resolves "
+               "the pressure on the automata's surfaces)");
   for (int d = 0; d < 3; d++)
     if (!domain->periodicity[d] && !(wall[2 * d] && wall[2 * d + 1]))
       error->all(FLERR, "fix lbe_d3q19: dimension {} is not periodic: name walls {} and {}",
@@ -161,8 +175,8 @@ FixLbeD3Q19::FixLbeD3Q19(LAMMPS *lmp, int narg, char **arg)
     peratom_flag = 1;
     size_peratom_cols = 6;
     peratom_freq = 1;
-    comm_reverse = 6;
-    comm_forward = 1;
+    comm_reverse = std::max(6, INTERP_WIDTH);
+    comm_forward = 4;
     restart_peratom = 1;
     create_attribute = 1;
     grow_arrays(atom->nmax);
@@ -653,8 +667,11 @@ void FixLbeD3Q19::restart(char *buf)
 
 double FixLbeD3Q19::memory_usage()
 {
-  return double(f.size() + fnew.size() + rho_node.size() + u_node.size() + node_force.size()) *
-         sizeof(double);
+  return double(f.size() + fnew.size() + rho_node.size() + u_node.size() + node_force.size() +
+                drag_cv.size() + drag_fp.size() + drag_interp.size() + drag_eps.size() +
+                drag_cv_sum.size() + drag_beta.size() + drag_vbar.size() + drag_out.size()) *
+             sizeof(double) +
+         double(hydro_rows) * 6 * sizeof(double);
 }
 
 /* ----------------------------------------------------------------------

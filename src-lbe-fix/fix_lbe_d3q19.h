@@ -116,14 +116,19 @@ class FixLbeD3Q19 : public Fix {
   void apply_hydro();
   void check_coupling();
   // couple drag (fix_lbe_d3q19_drag.cpp)
+  int drag_pressure = 1;    // couple drag: pressure-gradient force -V_p grad p on automata
+  bool pressure_given = false;
   std::vector<double> drag_cv;                           // C V_p per atom (local + ghost)
+  std::vector<double> drag_fp;                           // -V_p grad p per atom, 3 each
+  std::vector<double> drag_interp;                       // eps, u*, grad rho at atoms, 7 each
   std::vector<double> drag_eps, drag_cv_sum;             // per owned node
   std::vector<double> drag_beta, drag_vbar, drag_out;    // per owned node (kernel in/out)
   void couple_drag_setup();
   void couple_drag_forces();
-  bool drag_stencil(int i, long *nodes, double *weights) const;
+  bool drag_stencil(int i, long *nodes, double *weights, int gradient_dim = -1) const;
   // what the per-atom communication carries
   enum { STAGE_HYDRO, STAGE_INTERPOLATE, STAGE_DRAG_COEFFICIENT };
+  static constexpr int INTERP_WIDTH = 7;    // eps, u* x y z, grad rho x y z
   int comm_stage = STAGE_HYDRO;
   std::vector<double> row_buffer;              // one row of pulled populations and kernel scratch
   std::vector<double> halo_send, halo_recv;    // halo exchange buffers

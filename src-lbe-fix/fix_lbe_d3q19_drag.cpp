@@ -14,7 +14,12 @@
         (lbe_d3q19_lattice.h), so dense packings (beta dt >> rho) stay stable;
      4. the drag each node applied is shared by its automata in proportion to w C V_p
         (partial sums reversed): the automata receive exactly the momentum the fluid lost.
-   The fluid's body force acts on its volume fraction: node_force = (eps - 1) rho0 g.
+   The fluid's body force acts on its volume fraction: node_force = (eps - 1) rho0 g.  With
+   `pressure yes` (default) each automaton also feels the pressure-gradient force
+   F_p = -V_p grad p (p = c_s^2 rho, gradient of the trilinear interpolant of the last fluid
+   step), and its nodes the reaction -w F_p / dx^3.  Hydrostatics then balances exactly on any
+   packing: grad p = G solves grad p = eps rho0 g + (1 - eps) G for G = rho0 g on every node
+   (the same weights w give eps and spread F_p), so the automata get Archimedes' buoyancy.
 ------------------------------------------------------------------------- */
 
 #include "fix_lbe_d3q19.h"
@@ -39,16 +44,19 @@ constexpr double PI = 3.14159265358979323846;
    nodes this rank does not own; false if it touches none of them for sure
 ------------------------------------------------------------------------- */
 
-bool FixLbeD3Q19::drag_stencil(int i, long *nodes, double *weights) const
+bool FixLbeD3Q19::drag_stencil(int i, long *nodes, double *weights, int gradient_dim) const
 {
-  // ghost copies farther than dx from this sub-domain touch none of its nodes
+  // ghost copies farther than 2 dx from this sub-domain touch none of its nodes (the gradient
+  // stencil of an automaton next to a wall reaches 1.5 dx)
   for (int d = 0; d < 3; d++)
-    if (atom->x[i][d] < domain->sublo[d] - dx || atom->x[i][d] > domain->subhi[d] + dx)
+    if (atom->x[i][d] < domain->sublo[d] - 2.0 * dx || atom->x[i][d] > domain->subhi[d] + 2.0 * dx)
       return false;
   LbeDrag::Stencil1 st[3];
-  for (int d = 0; d < 3; d++)
-    st[d] = LbeDrag::stencil1((atom->x[i][d] - domain->boxlo[d]) / dx, domain->periodicity[d],
-                              global_cells[d]);
+  for (int d = 0; d < 3; d++) {
+    const double s = (atom->x[i][d] - domain->boxlo[d]) / dx;
+    st[d] = d == gradient_dim ? LbeDrag::gradient1(s, domain->periodicity[d], global_cells[d])
+                              : LbeDrag::stencil1(s, domain->periodicity[d], global_cells[d]);
+  }
   int m = 0;
   for (int c = 0; c < 2; c++)
     for (int b = 0; b < 2; b++)
@@ -89,43 +97,58 @@ void FixLbeD3Q19::couple_drag_setup()
   for (size_t node = 0; node < nodes; node++)
     drag_eps[node] = std::max(1.0 - solid[node] / cell_volume, 0.0);
 
-  // 2. eps and u* at each automaton: partial sums over this rank's nodes, then to the owners
-  for (int i = 0; i < nall; i++)
-    for (int d = 0; d < 6; d++) hydro[i][d] = 0.0;
+  // 2. eps, u* and grad rho at each automaton: partial sums over this rank's nodes, then to
+  // the owners
+  drag_interp.assign(size_t(INTERP_WIDTH) * atom->nmax, 0.0);
   for (int i = 0; i < nall; i++) {
     if (!(mask[i] & groupbit) || !drag_stencil(i, stencil, weights)) continue;
+    double *interp = &drag_interp[size_t(INTERP_WIDTH) * i];
     for (int m = 0; m < 8; m++) {
       if (stencil[m] < 0) continue;
-      hydro[i][0] += weights[m] * drag_eps[stencil[m]];
+      interp[0] += weights[m] * drag_eps[stencil[m]];
       for (int d = 0; d < 3; d++)
-        hydro[i][1 + d] += weights[m] * u_node[d * nodes + stencil[m]] * speed;
+        interp[1 + d] += weights[m] * u_node[d * nodes + stencil[m]] * speed;
+    }
+    if (!drag_pressure) continue;
+    for (int d = 0; d < 3; d++) {
+      drag_stencil(i, stencil, weights, d);
+      for (int m = 0; m < 8; m++)
+        if (stencil[m] >= 0) interp[4 + d] += weights[m] * rho_node[stencil[m]];
     }
   }
   comm_stage = STAGE_INTERPOLATE;
   MCACompat::reverse_comm_fix(comm, this);
   const double mu = rho0 * nu;
+  // pressure gradient from grad rho (per dx, rho in units of rho0): c_s^2 rho0 (dx/dt_f)^2 / dx
+  const double pressure_scale = D3Q19::CS2 * rho0 * speed * speed / dx;
   drag_cv.assign(atom->nmax, 0.0);
+  drag_fp.assign(3 * size_t(atom->nmax), 0.0);
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
-    const double eps = std::min(std::max(hydro[i][0], POROSITY_MIN), 1.0);
+    const double *interp = &drag_interp[size_t(INTERP_WIDTH) * i];
+    const double eps = std::min(std::max(interp[0], POROSITY_MIN), 1.0);
     double w2 = 0.0;
-    for (int d = 0; d < 3; d++) w2 += (hydro[i][1 + d] - v[i][d]) * (hydro[i][1 + d] - v[i][d]);
-    const double d_p = 2.0 * atom->radius[i];
-    drag_cv[i] = LbeDrag::gidaspow_coefficient(eps, rho0, mu, d_p, std::sqrt(w2)) * PI / 6.0 * d_p *
-                 d_p * d_p;
+    for (int d = 0; d < 3; d++) w2 += (interp[1 + d] - v[i][d]) * (interp[1 + d] - v[i][d]);
+    const double d_p = 2.0 * atom->radius[i], volume = PI / 6.0 * d_p * d_p * d_p;
+    drag_cv[i] = LbeDrag::gidaspow_coefficient(eps, rho0, mu, d_p, std::sqrt(w2)) * volume;
+    for (int d = 0; d < 3; d++) drag_fp[3 * i + d] = -volume * pressure_scale * interp[4 + d];
   }
   comm_stage = STAGE_DRAG_COEFFICIENT;
   MCACompat::forward_comm_fix(comm, this);
 
   // 3. per owned node: beta dt / rho0 and vbar (lattice units); body force on the fluid part
-  std::vector<double> cv_sum(nodes, 0.0), cv_v(3 * nodes, 0.0);
+  // and the reaction -w F_p / dx^3 of the pressure-gradient forces
+  std::vector<double> cv_sum(nodes, 0.0), cv_v(3 * nodes, 0.0), reaction(3 * nodes, 0.0);
   for (int i = 0; i < nall; i++) {
     if (!(mask[i] & groupbit) || drag_cv[i] == 0.0 || !drag_stencil(i, stencil, weights)) continue;
     for (int m = 0; m < 8; m++) {
       if (stencil[m] < 0) continue;
       const double share = weights[m] * drag_cv[i];
       cv_sum[stencil[m]] += share;
-      for (int d = 0; d < 3; d++) cv_v[d * nodes + stencil[m]] += share * v[i][d];
+      for (int d = 0; d < 3; d++) {
+        cv_v[d * nodes + stencil[m]] += share * v[i][d];
+        reaction[d * nodes + stencil[m]] -= weights[m] * drag_fp[3 * i + d];
+      }
     }
   }
   drag_beta.assign(nodes, 0.0);
@@ -136,7 +159,8 @@ void FixLbeD3Q19::couple_drag_setup()
     for (int d = 0; d < 3; d++) {
       if (cv_sum[node] > 0.0)
         drag_vbar[d * nodes + node] = cv_v[d * nodes + node] / cv_sum[node] / speed;
-      node_force[d * nodes + node] = (drag_eps[node] - 1.0) * rho0 * body_accel[d];
+      node_force[d * nodes + node] =
+          (drag_eps[node] - 1.0) * rho0 * body_accel[d] + reaction[d * nodes + node] / cell_volume;
     }
   }
   drag_cv_sum.swap(cv_sum);
@@ -144,7 +168,8 @@ void FixLbeD3Q19::couple_drag_setup()
 
 /* ----------------------------------------------------------------------
    after the collision: each automaton's share of the drag its nodes applied (force from
-   lattice units: rho0 dx^4 / dt_f^2), partial sums reversed to the owners
+   lattice units: rho0 dx^4 / dt_f^2), partial sums reversed to the owners, plus its
+   pressure-gradient force
 ------------------------------------------------------------------------- */
 
 void FixLbeD3Q19::couple_drag_forces()
@@ -166,4 +191,7 @@ void FixLbeD3Q19::couple_drag_forces()
   }
   comm_stage = STAGE_HYDRO;
   MCACompat::reverse_comm_fix(comm, this);
+  // the pressure-gradient force, computed by the owner
+  for (int i = 0; i < atom->nlocal; i++)
+    for (int d = 0; d < 3; d++) hydro[i][d] += drag_fp[3 * i + d];
 }

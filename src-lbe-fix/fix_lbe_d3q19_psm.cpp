@@ -42,13 +42,17 @@ void FixLbeD3Q19::check_coupling()
                mode);
   if (couple == COUPLE_DRAG) {
     // the 8 nodes around an automaton lie within dx of it in each dimension (LAMMPS's brick
-    // communication takes ghosts by the distance per dimension); atoms drift skin/2
-    const double needed = dx + 0.5 * neighbor->skin;
+    // communication takes ghosts by the distance per dimension); the pressure-gradient stencil
+    // of an automaton next to a wall reaches 1.5 dx; atoms drift skin/2
+    const bool walls = std::any_of(wall.begin(), wall.end(), [](int w) { return w != 0; });
+    const bool wall_gradient = drag_pressure && walls;
+    const double needed = (wall_gradient ? 1.5 : 1.0) * dx + 0.5 * neighbor->skin;
     if (comm->get_comm_cutoff() < needed)
       error->all(FLERR,
-                 "fix lbe_d3q19 couple drag: ghost cutoff {} is less than dx + skin/2 = "
-                 "{}; use comm_modify cutoff {}",
-                 comm->get_comm_cutoff(), needed, needed);
+                 "fix lbe_d3q19 couple drag: ghost cutoff {} is less than {}dx + skin/2 = "
+                 "{}{}; use comm_modify cutoff {}",
+                 comm->get_comm_cutoff(), wall_gradient ? "1.5 " : "", needed,
+                 wall_gradient ? " (pressure gradient next to a wall)" : "", needed);
     // the drag on the automata is explicit over a fluid step: an automaton must not relax to
     // the fluid velocity within one (Stokes response time m / (3 pi mu d); shorter in beds)
     double shortest = 1e300;
@@ -208,35 +212,53 @@ void FixLbeD3Q19::apply_hydro()
 ------------------------------------------------------------------------- */
 
 // reverse: ghost partial sums into their owners; hydro holds force and torque (STAGE_HYDRO)
-// or, for couple drag, the interpolation sums eps, u x y z (STAGE_INTERPOLATE)
+// or, for couple drag, drag_interp the interpolation sums eps, u*, grad rho (STAGE_INTERPOLATE)
 int FixLbeD3Q19::pack_reverse_comm(int count, int first, double *buf)
 {
-  const int width = comm_stage == STAGE_INTERPOLATE ? 4 : 6;
   int m = 0;
+  if (comm_stage == STAGE_INTERPOLATE) {
+    const double *interp = &drag_interp[size_t(INTERP_WIDTH) * first];
+    for (int k = 0; k < INTERP_WIDTH * count; k++) buf[m++] = interp[k];
+    return m;
+  }
   for (int i = first; i < first + count; i++)
-    for (int d = 0; d < width; d++) buf[m++] = hydro[i][d];
+    for (int d = 0; d < 6; d++) buf[m++] = hydro[i][d];
   return m;
 }
 
 void FixLbeD3Q19::unpack_reverse_comm(int count, int *list, double *buf)
 {
-  const int width = comm_stage == STAGE_INTERPOLATE ? 4 : 6;
   int m = 0;
-  for (int k = 0; k < count; k++)
-    for (int d = 0; d < width; d++) hydro[list[k]][d] += buf[m++];
+  for (int k = 0; k < count; k++) {
+    if (comm_stage == STAGE_INTERPOLATE) {
+      double *interp = &drag_interp[size_t(INTERP_WIDTH) * list[k]];
+      for (int d = 0; d < INTERP_WIDTH; d++) interp[d] += buf[m++];
+    } else {
+      for (int d = 0; d < 6; d++) hydro[list[k]][d] += buf[m++];
+    }
+  }
 }
 
-// forward (couple drag): each automaton's drag coefficient C V_p to its ghost copies
+// forward (couple drag): each automaton's drag coefficient C V_p and pressure-gradient force
+// to its ghost copies
 int FixLbeD3Q19::pack_forward_comm(int count, int *list, double *buf, int /*pbc_flag*/,
                                    int * /*pbc*/)
 {
-  for (int k = 0; k < count; k++) buf[k] = drag_cv[list[k]];
-  return count;
+  int m = 0;
+  for (int k = 0; k < count; k++) {
+    buf[m++] = drag_cv[list[k]];
+    for (int d = 0; d < 3; d++) buf[m++] = drag_fp[3 * size_t(list[k]) + d];
+  }
+  return m;
 }
 
 void FixLbeD3Q19::unpack_forward_comm(int count, int first, double *buf)
 {
-  for (int k = 0; k < count; k++) drag_cv[first + k] = buf[k];
+  int m = 0;
+  for (int i = first; i < first + count; i++) {
+    drag_cv[i] = buf[m++];
+    for (int d = 0; d < 3; d++) drag_fp[3 * size_t(i) + d] = buf[m++];
+  }
 }
 
 void FixLbeD3Q19::grow_arrays(int nmax)

@@ -48,6 +48,17 @@ inline Stencil1 stencil1(double s, bool periodic, int N)
   return st;
 }
 
+// derivative stencil in one dimension (per lattice spacing): nodes g0, g0 + 1 of the cell the
+// point lies in, weights -1, +1; next to a wall (not periodic) the cell is shifted inside, so
+// a point within half a spacing of the wall takes the gradient of the first interior cell
+inline Stencil1 gradient1(double s, bool periodic, int N)
+{
+  int g0 = int(std::floor(s - 0.5));
+  if (!periodic) g0 = std::min(std::max(g0, 0), N - 2);
+  if (N < 2 && !periodic) return {{0, 0}, {0.0, 0.0}};    // one node: no gradient
+  return {{g0, g0 + 1}, {-1.0, 1.0}};
+}
+
 }    // namespace LbeDrag
 }    // namespace LAMMPS_NS
 

@@ -241,7 +241,9 @@ foreach(np 1 2)
       "dt|0.5|timestep changed since the fix was defined"
       "args|dx 1.0 rho 1.0 nu 0.1 wall zlo wall zhi couple ibm|couple must be none, psm or drag, got ibm"
       "args|dx 1.0 rho 1.0 nu 0.1 wall zlo wall zhi couple psm subcells 0|subcells must be between 1 and 32, got 0"
-      "args|dx 1.0 rho 1.0 nu 0.1 wall zlo wall zhi couple psm|couple psm requires atoms with radius, omega and torque")
+      "args|dx 1.0 rho 1.0 nu 0.1 wall zlo wall zhi couple psm|couple psm requires atoms with radius, omega and torque"
+      "args|dx 1.0 rho 1.0 nu 0.1 wall zlo wall zhi couple psm pressure no|keyword pressure applies to couple drag only"
+      "args|dx 1.0 rho 1.0 nu 0.1 wall zlo wall zhi couple drag pressure maybe|pressure must be yes or no, got maybe")
   mca_add_cli_cases(lbe ${np} lbe_case.in ${cases})
   mca_add_cli_cases(lbe_psm ${np} lbe_psm_case.in
       "comm|vel no cutoff 4|couple psm requires ghost velocities: use comm_modify vel yes"
@@ -254,6 +256,13 @@ foreach(np 1 2)
   mca_add_cli_test(lbe_drag_cutoff ${np} 1
                    "${E}fix lbe_d3q19 couple drag: ghost cutoff 1 is less than dx [+] skin/2 = 1.15"
                    -in lbe_psm_case.in -var mode drag -var diam 0.5 -var comm "vel yes cutoff 1.0")
+  mca_add_cli_test(lbe_drag_wall_cutoff ${np} 1
+                   "${E}fix lbe_d3q19 couple drag: ghost cutoff 1.5 is less than 1.5 dx [+] skin/2 = 1.65 [(]pressure gradient next to a wall[)]"
+                   -in lbe_psm_case.in -var mode drag -var diam 0.5 -var comm "vel yes cutoff 1.5"
+                   -var bound "p p f" -var walls "wall zlo wall zhi")
+  mca_add_cli_test(lbe_drag_wall_nopressure ${np} 0 "^lbe psm case OK$"
+                   -in lbe_psm_case.in -var mode drag -var diam 0.5 -var comm "vel yes cutoff 1.5"
+                   -var bound "p p f" -var walls "wall zlo wall zhi" -var extra "pressure no")
   mca_add_cli_test(lbe_ok ${np} 0 "^lbe case OK$" -in lbe_case.in)
 endforeach()
 mca_add_cli_test(lbe_tau_warning 1 0 "WARNING: fix lbe_d3q19: tau = 0.5003 is close to 1/2"

@@ -389,6 +389,51 @@ TEST_F(LbeDragCoupling, DarcyPermeabilityOfAFixedBed)
   }
 }
 
+// Archimedes: fixed automata in a closed column of fluid under gravity (walls below and above,
+// automata down to the bottom wall).  The fluid's body force acts on its volume fraction eps
+// and the automata get -V_p grad p with the reaction on their nodes, so the hydrostatic state
+// has grad p = rho0 g on every node whatever the packing (fix_lbe_d3q19_drag.cpp): each
+// automaton gets the buoyancy rho0 g V_p.  Tolerance 1 %: the density varies by
+// g H / c_s^2 = 5e-4 over the column and the acoustic transient decays to < 1e-4 in 3000
+// steps (nu k^2 t = 12 for the slowest mode).  Without the pressure force the automata get
+// only the drag of a spurious circulation.
+TEST_F(LbeDragCoupling, HydrostaticColumnGivesArchimedesBuoyancy)
+{
+  const double g = 1e-5, d = 0.6;
+  for (const char *pressure : {"yes", "no"}) {
+    commands({"units lj", "atom_style sphere", "atom_modify map array", "boundary p p f",
+              "region box block 0 8 0 8 0 16", "create_box 1 box",
+              "region bed block 0 8 0 8 0.05 8", "create_atoms 1 random 150 9317 bed",
+              "set type 1 diameter " + num(d), "set type 1 density 3.0",
+              "comm_modify vel yes cutoff 1.66", "timestep 1.0",
+              std::string("fix lb all lbe_d3q19 dx 1.0 rho 1.0 nu 0.1 force 0 0 ") + num(-g) +
+                  " wall zlo wall zhi couple drag pressure " + pressure,
+              "run 3000 post no"});
+    const double volume = 150 * PI / 6.0 * d * d * d, archimedes = g * volume;
+    double worst = 0.0, local_worst = 0.0;
+    for (int i = 0; i < lmp->atom->nlocal; i++) {
+      const double fz = fluid()->array_atom[i][2], vp = PI / 6.0 * d * d * d;
+      local_worst = std::max(local_worst, std::fabs(fz / (g * vp) - 1.0));
+    }
+    MPI_Allreduce(&local_worst, &worst, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
+    if (std::string(pressure) == "yes") {
+      EXPECT_NEAR(vector(8) / archimedes, 1.0, 0.01);
+      EXPECT_LT(worst, 0.01) << "largest deviation of one automaton from rho g V_p";
+      EXPECT_LT(vector(5), 1e-8) << "fluid at rest (Mach; measured 2e-10)";
+    } else {
+      // eps rho0 g alone is no gradient where eps varies sideways: it stirs a circulation
+      // through the bed whose drag is all the automata get (measured 0.12 rho g V, Mach 1e-6)
+      EXPECT_LT(vector(8) / archimedes, 0.5) << "drag alone is not Archimedes";
+      EXPECT_GT(vector(5), 1e-7) << "eps-weighted gravity stirs the fluid";
+    }
+    if (me == 0)
+      std::printf("[ info ] hydrostatic column, pressure %s: buoyancy %.6g = %.5f rho g V, "
+                  "worst automaton %.2e, Mach %.2e\n",
+                  pressure, vector(8), vector(8) / archimedes, worst, vector(5));
+    command("clear");
+  }
+}
+
 // positions, velocities and hydrodynamic forces of the cloud after 100 steps are the same on
 // 1, 2 and 4 ranks (node halos exchanged forward and in reverse); create_atoms random gives
 // the same positions on any rank count but numbers them differently, so atoms are compared
