@@ -10,10 +10,14 @@
         and its drag coefficient C V_p from the drag law (lbe_drag.h: F = C V_p (u - v)),
         forward-communicated to its ghost copies;
      3. each node collects beta = sum w C V_p / dx^3 and the beta-weighted solid velocity
-        vbar; the collision applies the drag -beta (u* - vbar) implicitly
+        vbar; the collision applies the drag -beta (u* / eps - vbar) implicitly
         (lbe_d3q19_lattice.h), so dense packings (beta dt >> rho) stay stable;
      4. the drag each node applied is shared by its automata in proportion to w C V_p
         (partial sums reversed): the automata receive exactly the momentum the fluid lost.
+   The lattice velocity u* is the superficial (Darcy) velocity, eps times the interstitial one
+   the drag law needs: the lattice's continuity equation div(rho u*) = 0 is then that of the
+   fluid in a fixed bed, and rho u* its momentum per volume of mixture (Anderson & Jackson's
+   two-phase equations with the fluid's pressure force -eps grad p).
    The fluid's body force acts on its volume fraction: node_force = (eps - 1) rho0 g.  With
    `pressure yes` (default) each automaton also feels the pressure-gradient force
    F_p = -V_p grad p (p = c_s^2 rho, gradient of the trilinear interpolant of the last fluid
@@ -128,7 +132,10 @@ void FixLbeD3Q19::couple_drag_setup()
     const double *interp = &drag_interp[size_t(INTERP_WIDTH) * i];
     const double eps = std::min(std::max(interp[0], POROSITY_MIN), 1.0);
     double w2 = 0.0;
-    for (int d = 0; d < 3; d++) w2 += (interp[1 + d] - v[i][d]) * (interp[1 + d] - v[i][d]);
+    for (int d = 0; d < 3; d++) {
+      const double slip = interp[1 + d] / eps - v[i][d];    // interstitial u* / eps
+      w2 += slip * slip;
+    }
     const double d_p = 2.0 * atom->radius[i], volume = PI / 6.0 * d_p * d_p * d_p;
     drag_cv[i] = LbeDrag::gidaspow_coefficient(eps, rho0, mu, d_p, std::sqrt(w2)) * volume;
     for (int d = 0; d < 3; d++) drag_fp[3 * i + d] = -volume * pressure_scale * interp[4 + d];
@@ -155,10 +162,12 @@ void FixLbeD3Q19::couple_drag_setup()
   drag_vbar.assign(3 * nodes, 0.0);
   drag_out.assign(3 * nodes, 0.0);
   for (size_t node = 0; node < nodes; node++) {
-    drag_beta[node] = cv_sum[node] / cell_volume * dt_fluid / rho0;
+    // -beta (u* / eps - vbar) = -(beta/eps) (u* - eps vbar): the kernel's form
+    const double eps = std::max(drag_eps[node], POROSITY_MIN);
+    drag_beta[node] = cv_sum[node] / cell_volume * dt_fluid / rho0 / eps;
     for (int d = 0; d < 3; d++) {
       if (cv_sum[node] > 0.0)
-        drag_vbar[d * nodes + node] = cv_v[d * nodes + node] / cv_sum[node] / speed;
+        drag_vbar[d * nodes + node] = eps * cv_v[d * nodes + node] / cv_sum[node] / speed;
       node_force[d * nodes + node] =
           (drag_eps[node] - 1.0) * rho0 * body_accel[d] + reaction[d * nodes + node] / cell_volume;
     }

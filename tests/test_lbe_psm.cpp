@@ -373,8 +373,8 @@ TEST_F(LbeDragCoupling, DarcyPermeabilityOfAFixedBed)
                   " 0 0 couple drag"});
     const double eps = 1.0 - double(m) * m * m * (PI / 6.0 * d * d * d) / (L * L * L);
     command("run 400 post no");
-    // superficial velocity: porosity times the mean interstitial velocity u*
-    const double U = eps * mean_velocity_x();
+    // superficial velocity: the lattice velocity u* (eps times the interstitial one)
+    const double U = mean_velocity_x();
     const double k = nu * U / g;    // mu U / (rho g) with rho = 1
     const double ergun = eps * eps * eps * d * d / (150.0 * (1.0 - eps) * (1.0 - eps));
     const double kozeny = ergun * 150.0 / 180.0;
@@ -387,6 +387,50 @@ TEST_F(LbeDragCoupling, DarcyPermeabilityOfAFixedBed)
                 eps, k, ergun, 100 * (k / ergun - 1), kozeny, 100 * (k / kozeny - 1));
     command("clear");
   }
+}
+
+// Seepage through a bed layer with free fluid above (periodic column, drive g along z over
+// its whole height H, bed of height L_b): model A momentum balance (fluid pressure force
+// -eps grad p, body force on eps) gives the Darcy flux of the effective head gradient
+// rho g H / L_b through the bed, q = k_Ergun rho g H / (mu L_b), with q the superficial
+// velocity, which is the lattice velocity u* (uniform along z: div(rho u*) = 0).  Tolerance
+// 10 %: 5 % as in the fixed-bed test plus the one-cell trilinear smearing of each of the bed's
+// two faces (2 of 16 cells, the drag law being convex in eps); measured +6.0 %.  Reading u*
+// as the interstitial velocity (as before) would give eps q = 0.62 q.
+TEST_F(LbeDragCoupling, SeepageThroughABedLayerMatchesErgun)
+{
+  if (nprocs > 1) GTEST_SKIP() << "analytic case on one rank";
+  const int L = 4, H = 32, Lb = 16, m = 6;
+  const double d = 0.6, nu = 0.05, g = 1e-7, a = double(L) / m;
+  commands({"units lj", "atom_style sphere", "atom_modify map array", "boundary p p p",
+            "lattice sc " + num(1.0 / (a * a * a)), "region box block 0 4 0 4 0 32 units box",
+            "create_box 1 box", "region bed block 0 4 0 4 0 " + num(Lb - 0.01) + " units box",
+            "create_atoms 1 region bed", "displace_atoms all random 0.1 0.1 0.1 9132 units box",
+            "set type 1 diameter " + num(d), "set type 1 density 3.0",
+            "comm_modify vel yes cutoff 2.0", "timestep 1.0",
+            "fix lb all lbe_d3q19 dx 1.0 rho 1.0 nu " + num(nu) + " force 0 0 " + num(g) +
+                " couple drag"});
+  const bigint spheres = lmp->atom->natoms;
+  const double eps = 1.0 - double(spheres) * (PI / 6.0 * d * d * d) / (L * L * Lb);
+  auto flux = [&]() {
+    FixLbeD3Q19 *lb = fluid();
+    double local = 0.0, sum = 0.0;
+    for (int k = 0; k < lb->n[2]; k++)
+      for (int j = 0; j < lb->n[1]; j++)
+        for (int i = 0; i < lb->n[0]; i++) local += lb->velocity(i, j, k)[2];
+    MPI_Allreduce(&local, &sum, 1, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+    return sum / (L * L * H);
+  };
+  command("run 2400 post no");    // pressure diffusion through the bed: ~300 steps
+  const double q1 = flux();
+  command("run 300 post no");
+  const double q = flux();
+  EXPECT_NEAR(q1 / q, 1.0, 1e-3) << "steady";
+  const double ergun = eps * eps * eps * d * d / (150.0 * (1.0 - eps) * (1.0 - eps));
+  const double expected = ergun * g * H / (nu * Lb);
+  EXPECT_NEAR(q / expected, 1.0, 0.10) << "eps = " << eps;
+  std::printf("[ info ] seepage through a bed layer, eps = %.3f: q = %.5g, Ergun %.5g (%+.1f %%)\n",
+              eps, q, expected, 100.0 * (q / expected - 1.0));
 }
 
 // Archimedes: fixed automata in a closed column of fluid under gravity (walls below and above,
