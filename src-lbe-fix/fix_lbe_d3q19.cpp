@@ -16,11 +16,14 @@
 #include "comm.h"
 #include "domain.h"
 #include "error.h"
+#include "input.h"
 #include "memory.h"
 #include "lbe_d3q19_lattice.h"
 #include "mca_compat.h"
+#include "modify.h"
 #include "update.h"
 #include "utils.h"
+#include "variable.h"
 
 #include <algorithm>
 #include <cmath>
@@ -78,7 +81,13 @@ FixLbeD3Q19::FixLbeD3Q19(LAMMPS *lmp, int narg, char **arg)
       if (nevery < 1) error->all(FLERR, "fix lbe_d3q19: nevery must be >= 1, got {}", nevery);
       iarg += 2;
     } else if (kw == "force") {
-      for (int d = 0; d < 3; d++) body_accel[d] = value(d + 1);
+      // each component a number or v_name: an equal-style variable, evaluated every fluid step
+      for (int d = 0; d < 3; d++) {
+        if (iarg + 1 + d < narg && utils::strmatch(arg[iarg + 1 + d], "^v_"))
+          body_var[d] = arg[iarg + 1 + d] + 2;
+        else
+          body_accel[d] = value(d + 1);
+      }
       iarg += 4;
     } else if (kw == "wall") {
       if (iarg + 1 >= narg) error->all(FLERR, "fix lbe_d3q19: keyword wall needs a face");
@@ -284,6 +293,16 @@ void FixLbeD3Q19::initialize(const std::function<void(const double *, double &, 
 
 void FixLbeD3Q19::init()
 {
+  for (int d = 0; d < 3; d++) {
+    if (body_var[d].empty()) continue;
+    body_ivar[d] = input->variable->find(body_var[d].c_str());
+    if (body_ivar[d] < 0)
+      error->all(FLERR, "fix lbe_d3q19: variable {} for force {} does not exist", body_var[d],
+                 "xyz"[d]);
+    if (!input->variable->equalstyle(body_ivar[d]))
+      error->all(FLERR, "fix lbe_d3q19: variable {} for force {} is not equal-style", body_var[d],
+                 "xyz"[d]);
+  }
   if (std::fabs(nevery * update->dt - dt_fluid) > 1e-12 * dt_fluid)
     error->all(FLERR,
                "fix lbe_d3q19: timestep changed since the fix was defined (fluid step {} "
@@ -327,9 +346,20 @@ void FixLbeD3Q19::post_force(int /*vflag*/)
   if (couple) apply_hydro();
 }
 
+// body acceleration components given as equal-style variables, at this fluid step
+void FixLbeD3Q19::evaluate_body_force()
+{
+  if (body_ivar[0] < 0 && body_ivar[1] < 0 && body_ivar[2] < 0) return;
+  modify->clearstep_compute();
+  for (int d = 0; d < 3; d++)
+    if (body_ivar[d] >= 0) body_accel[d] = input->variable->compute_equal(body_ivar[d]);
+  modify->addstep_compute(update->ntimestep + nevery);
+}
+
 void FixLbeD3Q19::step()
 {
   const double t0 = MPI_Wtime();
+  evaluate_body_force();
   if (couple == COUPLE_PSM) map_solids();
   if (couple == COUPLE_DRAG) couple_drag_setup();
   const double t1 = MPI_Wtime();

@@ -77,6 +77,9 @@ class FixLbeD3Q19 : public Fix {
 
  private:
   double rho0, nu, body_accel[3];
+  std::string body_var[3];    // equal-style variables giving body_accel (v_name), or empty
+  int body_ivar[3] = {-1, -1, -1};
+  void evaluate_body_force();
   int vtk_every = 0;    // write VTK every this many fluid steps (0: never)
   std::string vtk_prefix;
   bigint fluid_steps = 0;    // fluid steps done by this fix instance

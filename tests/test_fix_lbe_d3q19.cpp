@@ -272,6 +272,16 @@ TEST_F(FixLbe, MassConservedAndMomentumEqualsImpulse)
   for (int d = 0; d < 3; d++)
     EXPECT_NEAR(fluid()->compute_vector(1 + d), (steps - 0.5) * g[d] * mass,
                 1e-10 * std::fabs(steps * g[d] * mass));
+
+  // a force ramped by an equal-style variable, a = c s at MD step s (evaluated every fluid
+  // step): impulses c (1 + ... + N - 1) plus c N / 2 of the last step, P = c N^2 / 2 M
+  command("clear");
+  const double c = 1e-9;
+  make_box(6, 5, 4, "p p p", "nu 0.1 force 0 v_ramp 0", "variable ramp equal " + num(c) + "*step");
+  command("run " + std::to_string(steps) + " post no");
+  EXPECT_NEAR(fluid()->compute_vector(2), 0.5 * c * steps * steps * mass,
+              1e-10 * c * steps * steps * mass);
+  EXPECT_EQ(fluid()->compute_vector(1), 0.0);
 }
 
 /* ----------------------------------------------------------------------
