@@ -128,6 +128,7 @@ class FixLbeD3Q19 : public Fix {
   std::vector<double> drag_beta, drag_vbar, drag_out;    // per owned node (kernel in/out)
   void couple_drag_setup();
   void couple_drag_forces();
+  void check_drag_response();
   bool drag_stencil(int i, long *nodes, double *weights, int gradient_dim = -1) const;
   // what the per-atom communication carries
   enum { STAGE_HYDRO, STAGE_INTERPOLATE, STAGE_DRAG_COEFFICIENT };

@@ -31,6 +31,7 @@
 #include "atom.h"
 #include "comm.h"
 #include "domain.h"
+#include "error.h"
 #include "lbe_drag.h"
 #include "mca_compat.h"
 
@@ -72,6 +73,29 @@ bool FixLbeD3Q19::drag_stencil(int i, long *nodes, double *weights, int gradient
         weights[m] = st[0].w[a] * st[1].w[b] * st[2].w[c];
       }
   return true;
+}
+
+/* ----------------------------------------------------------------------
+   first fluid step of a run: the drag on the automata is explicit over a fluid step, so an
+   automaton must not relax to the fluid velocity within one: response time m / (C V_p) from
+   the drag law at its porosity (in dense beds Ergun's C is ~30 x Stokes's)
+------------------------------------------------------------------------- */
+
+void FixLbeD3Q19::check_drag_response()
+{
+  double shortest = 1e300;
+  for (int i = 0; i < atom->nlocal; i++)
+    if ((atom->mask[i] & groupbit) && atom->rmass && drag_cv[i] > 0.0)
+      shortest = std::min(shortest, atom->rmass[i] / drag_cv[i]);
+  double global_shortest = 0.0;
+  MPI_Allreduce(&shortest, &global_shortest, 1, MPI_DOUBLE, MPI_MIN, world);
+  if (comm->me == 0 && global_shortest < dt_fluid)
+    error->warning(FLERR,
+                   "fix lbe_d3q19 couple drag: automaton response time m / (C V_p) = {:.4g} (drag "
+                   "law at its porosity) is shorter than the fluid step {:.4g}: the drag on it is "
+                   "unstable; use a smaller nevery, or a tau closer to 1/2 (C V_p dt_f / m scales "
+                   "as tau - 1/2)",
+                   global_shortest, dt_fluid);
 }
 
 /* ----------------------------------------------------------------------
@@ -140,6 +164,7 @@ void FixLbeD3Q19::couple_drag_setup()
     drag_cv[i] = LbeDrag::gidaspow_coefficient(eps, rho0, mu, d_p, std::sqrt(w2)) * volume;
     for (int d = 0; d < 3; d++) drag_fp[3 * i + d] = -volume * pressure_scale * interp[4 + d];
   }
+  if (fluid_steps == fluid_steps_at_setup) check_drag_response();
   comm_stage = STAGE_DRAG_COEFFICIENT;
   MCACompat::forward_comm_fix(comm, this);
 

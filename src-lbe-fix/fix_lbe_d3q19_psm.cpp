@@ -53,21 +53,6 @@ void FixLbeD3Q19::check_coupling()
                  "{}{}; use comm_modify cutoff {}",
                  comm->get_comm_cutoff(), wall_gradient ? "1.5 " : "", needed,
                  wall_gradient ? " (pressure gradient next to a wall)" : "", needed);
-    // the drag on the automata is explicit over a fluid step: an automaton must not relax to
-    // the fluid velocity within one (Stokes response time m / (3 pi mu d); shorter in beds)
-    double shortest = 1e300;
-    for (int i = 0; i < atom->nlocal; i++)
-      if ((atom->mask[i] & groupbit) && atom->rmass)
-        shortest = std::min(shortest, atom->rmass[i] /
-                                          (6.0 * MathConst::MY_PI * rho0 * nu * atom->radius[i]));
-    double global_shortest = 0.0;
-    MPI_Allreduce(&shortest, &global_shortest, 1, MPI_DOUBLE, MPI_MIN, world);
-    if (comm->me == 0 && global_shortest < dt_fluid)
-      error->warning(FLERR,
-                     "fix lbe_d3q19 couple drag: automaton response time m / (3 pi mu d) = {:.4g} "
-                     "is shorter than the fluid step {:.4g}: the drag on it is unstable; use a "
-                     "smaller timestep or nevery",
-                     global_shortest, dt_fluid);
     return;
   }
   double rmax = 0.0;

@@ -253,7 +253,7 @@ foreach(np 1 2)
   mca_add_cli_test(lbe_psm_ok ${np} 0 "^lbe psm case OK$" -in lbe_psm_case.in)
   mca_add_cli_test(lbe_drag_ok ${np} 0 "^lbe psm case OK$" -in lbe_psm_case.in -var mode drag)
   mca_add_cli_test(lbe_drag_response ${np} 0
-                   "WARNING: fix lbe_d3q19 couple drag: automaton response time m / [(]3 pi mu d[)] = 0.138"
+                   "WARNING: fix lbe_d3q19 couple drag: automaton response time m / [(]C V_p[)] = 0.13"
                    -in lbe_psm_case.in -var mode drag -var diam 0.5)
   mca_add_cli_test(lbe_drag_cutoff ${np} 1
                    "${E}fix lbe_d3q19 couple drag: ghost cutoff 1 is less than dx [+] skin/2 = 1.15"
