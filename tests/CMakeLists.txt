@@ -218,6 +218,14 @@ mca_add_example(example.brazilian brazilian "MCA_PLOT_ARGS='--check 0.10 0.25'"
 mca_add_example(example.tillage tillage "MCA_PLOT_ARGS='--check 2.5'"
                 "" "-var nx 16 -var nz 8 -var ndepth 3 -var travel 2" 900)
 
+# seepage-induced failure (pair mca + fix lbe_d3q19 couple drag): the bonded layer's failure
+# load against the maximum tensile strain criterion with its measured constrained modulus
+# (measured +9.7 %; the Brazilian disc's strain criterion is met to -7..-18 %), the
+# cohesionless layer's heave load against its submerged weight (Terzaghi; measured +7.8 %, the
+# layer creeps under its own weight with ~15 % of it on the pore fluid before the ramp): 20 %.
+mca_add_example(example.seepage seepage "MCA_PLOT_ARGS='--check 0.2'"
+                "" "-var nx 3 -var nlayer 4 -var nh 9 -var ramp_time 0.02" 900)
+
 mca_add_gtest(test_fix_lbe_d3q19 test_fix_lbe_d3q19.cpp)
 set_tests_properties(test_fix_lbe_d3q19.np1 PROPERTIES FIXTURES_SETUP lbe_vortex)
 set_tests_properties(test_fix_lbe_d3q19.np2 test_fix_lbe_d3q19.np4 PROPERTIES
