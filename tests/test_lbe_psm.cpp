@@ -142,6 +142,34 @@ class LbePsm : public MCATest::LammpsTest {
 
   double vector(int i) { return fluid()->compute_vector(i); }
 
+  // fixed random packing at volume fraction ~phi in a periodic cube of box_d diameters: random
+  // insertion of unit spheres, overlaps removed by minimising a soft repulsion, then the whole
+  // packing scaled to diameter D (box_d * D an integer number of dx = 1); returns the porosity
+  double make_random_packing(double box_d, double phi, double D, int seed,
+                             const std::string &fix_args, double cutoff)
+  {
+    const long n_spheres = std::lround(phi * box_d * box_d * box_d / (PI / 6.0));
+    commands({"units lj", "atom_style sphere", "atom_modify map array", "boundary p p p",
+              "region box block 0 " + num(box_d) + " 0 " + num(box_d) + " 0 " + num(box_d),
+              "create_box 1 box",
+              "create_atoms 1 random " + std::to_string(n_spheres) + " " + std::to_string(seed) +
+                  " NULL",
+              "set type 1 diameter 1.0", "set type 1 density 1.0", "pair_style soft 1.0",
+              "pair_coeff * * 10.0", "neighbor 0.3 bin", "minimize 0 1e-12 20000 200000",
+              "pair_style none",
+              "change_box all x scale " + num(D) + " y scale " + num(D) + " z scale " + num(D) +
+                  " remap",
+              "set type 1 diameter " + num(D), "comm_modify vel yes cutoff " + num(cutoff),
+              "timestep 1.0", "fix lb all lbe_d3q19 dx 1.0 rho 1.0 " + fix_args});
+    return 1.0 - double(lmp->atom->natoms) * PI / 6.0 / (box_d * box_d * box_d);
+  }
+
+  // permeability mu U / (rho g) from the superficial velocity of a flow driven by force g 0 0
+  double permeability(double nu, double g)
+  {
+    return nu * vector(1) / vector(0) / g;    // mean u* = total momentum / mass
+  }
+
   // momentum of the spheres / automata (x y z), summed over ranks
   std::array<double, 3> sphere_momentum()
   {
@@ -184,6 +212,40 @@ TEST_F(LbePsm, DragOnCubicArrayMatchesZickHomsy)
                 K, cs.K, 100.0 * (K / cs.K - 1.0));
     command("clear");
   }
+}
+
+// Darcy flow through a fixed random packing (porosity 0.5, resolved: D = 6 and 9 dx, the same
+// packing scaled): PSM's partially saturated cells leak in the narrow pores of a dense random
+// packing (2 dx throats at D = 6), so its permeability is far above Kozeny-Carman's at these
+// resolutions (measured 5.9 x and 3.2 x) and converges at second order in D: the excess
+// k / k_KC - 1 must shrink by (9/6)^2 = 2.25 (20 %: the two resolutions are not yet
+// asymptotic).  Cubic arrays, with wide straight channels, are within 10 % at D = 12-20 dx
+// (DragOnCubicArrayMatchesZickHomsy); dense random beds need D >~ 25 dx for 25 %: use
+// couple drag for them (DarcyThroughARandomPackingMatchesErgun).
+TEST_F(LbePsm, DarcyThroughARandomPackingConvergesAtSecondOrder)
+{
+  if (nprocs > 1) GTEST_SKIP() << "convergence case on one rank";
+  const double nu = 1.0 / 6.0, g = 1e-6;    // tau = 1
+  double excess[2];
+  const double diameters[2] = {6.0, 9.0};
+  for (int r = 0; r < 2; r++) {
+    const double D = diameters[r];
+    const double eps = make_random_packing(
+        4.0, 0.5, D, 8123, "nu " + num(nu) + " force " + num(g) + " 0 0 couple psm", 0.5 * D + 0.7);
+    command("run " + std::to_string(int(10 * D * D)) + " post no");    // pore time ~ D^2 / nu
+    const double k1 = permeability(nu, g);
+    command("run 100 post no");
+    const double k = permeability(nu, g);
+    ASSERT_NEAR(k1 / k, 1.0, 2e-3) << "not steady";
+    const double kozeny = eps * eps * eps * D * D / (180.0 * (1.0 - eps) * (1.0 - eps));
+    excess[r] = k / kozeny - 1.0;
+    std::printf("[ info ] psm random packing, D = %.0f dx, eps = %.3f: k = %.4g, Kozeny-Carman "
+                "%.4g (x %.2f)\n",
+                D, eps, k, kozeny, k / kozeny);
+    command("clear");
+  }
+  EXPECT_GT(excess[1], 0.0);
+  EXPECT_NEAR(excess[0] / excess[1], 2.25, 0.2 * 2.25) << "second order in D";
 }
 
 /* ----------------------------------------------------------------------
@@ -431,6 +493,35 @@ TEST_F(LbeDragCoupling, SeepageThroughABedLayerMatchesErgun)
   EXPECT_NEAR(q / expected, 1.0, 0.10) << "eps = " << eps;
   std::printf("[ info ] seepage through a bed layer, eps = %.3f: q = %.5g, Ergun %.5g (%+.1f %%)\n",
               eps, q, expected, 100.0 * (q / expected - 1.0));
+}
+
+// Darcy flow through a fixed random packing in couple drag (D = 0.5 dx, ~4 automata per cell,
+// porosities 0.5 and 0.6): the permeability is that of the drag law's Ergun term, within 6 %
+// (measured +3 to +4 %: the cell-scale porosity fluctuations of a random packing, Ergun's
+// resistance being convex in eps; the jittered lattice of DarcyPermeabilityOfAFixedBed has
+// none), and so 1.2 x Kozeny-Carman's (Ergun's 150 vs KC's 180): within 30 % of KC.  With
+// dx = 1.5 d (examples/seepage) the fluctuations are larger: 1.28 x Ergun.
+TEST_F(LbeDragCoupling, DarcyThroughARandomPackingMatchesErgun)
+{
+  if (nprocs > 1) GTEST_SKIP() << "analytic case on one rank";
+  const double nu = 0.1, g = 1e-7, d = 0.5;
+  for (double phi : {0.5, 0.4}) {
+    const double eps = make_random_packing(
+        20.0, phi, d, 5519, "nu " + num(nu) + " force " + num(g) + " 0 0 couple drag", 1.2);
+    command("run 800 post no");
+    const double k1 = permeability(nu, g);
+    command("run 100 post no");
+    const double k = permeability(nu, g);
+    ASSERT_NEAR(k1 / k, 1.0, 1e-3) << "not steady";
+    const double ergun = eps * eps * eps * d * d / (150.0 * (1.0 - eps) * (1.0 - eps));
+    const double kozeny = ergun * 150.0 / 180.0;
+    EXPECT_NEAR(k / ergun, 1.0, 0.06) << "eps = " << eps;
+    EXPECT_NEAR(k / kozeny, 1.0, 0.30) << "eps = " << eps;
+    std::printf("[ info ] drag random packing, eps = %.3f: k = %.4g, Ergun %.4g (%+.1f %%), "
+                "Kozeny-Carman %.4g (%+.1f %%)\n",
+                eps, k, ergun, 100 * (k / ergun - 1), kozeny, 100 * (k / kozeny - 1));
+    command("clear");
+  }
 }
 
 // Archimedes: fixed automata in a closed column of fluid under gravity (walls below and above,
