@@ -219,9 +219,10 @@ TEST_F(LbePsm, DragOnCubicArrayMatchesZickHomsy)
 // packing (2 dx throats at D = 6), so its permeability is far above Kozeny-Carman's at these
 // resolutions (measured 5.9 x and 3.2 x) and converges at second order in D: the excess
 // k / k_KC - 1 must shrink by (9/6)^2 = 2.25 (20 %: the two resolutions are not yet
-// asymptotic).  Cubic arrays, with wide straight channels, are within 10 % at D = 12-20 dx
-// (DragOnCubicArrayMatchesZickHomsy); dense random beds need D >~ 25 dx for 25 %: use
-// couple drag for them (DarcyThroughARandomPackingMatchesErgun).
+// asymptotic); extrapolated to D -> infinity (Richardson) it must be within 25 % of Kozeny-
+// Carman (measured 1.08).  Cubic arrays, with wide straight channels, are within 10 % at D = 12-15
+// dx (DragOnCubicArrayMatchesZickHomsy); dense random beds need D >~ 25 dx for 25 %: use couple
+// drag for them (DarcyThroughARandomPackingMatchesErgun).
 TEST_F(LbePsm, DarcyThroughARandomPackingConvergesAtSecondOrder)
 {
   if (nprocs > 1) GTEST_SKIP() << "convergence case on one rank";
@@ -246,6 +247,11 @@ TEST_F(LbePsm, DarcyThroughARandomPackingConvergesAtSecondOrder)
   }
   EXPECT_GT(excess[1], 0.0);
   EXPECT_NEAR(excess[0] / excess[1], 2.25, 0.2 * 2.25) << "second order in D";
+  // Richardson extrapolation to D -> infinity (second order): the resolved limit
+  const double limit = 1.0 + (81.0 * excess[1] - 36.0 * excess[0]) / 45.0;
+  EXPECT_NEAR(limit, 1.0, 0.25) << "extrapolated k / k_KC";
+  std::printf("[ info ] psm random packing, extrapolated to D -> infinity: %.3f x Kozeny-Carman\n",
+              limit);
 }
 
 /* ----------------------------------------------------------------------
