@@ -78,7 +78,7 @@ bool FixLbeD3Q19::drag_stencil(int i, long *nodes, double *weights, int gradient
 /* ----------------------------------------------------------------------
    first fluid step of a run: the drag on the automata is explicit over a fluid step, so an
    automaton must not relax to the fluid velocity within one: response time m / (C V_p) from
-   the drag law at its porosity (in dense beds Ergun's C is ~30 x Stokes's)
+   the drag law at its porosity (in dense beds Ergun's C is ~15 x Stokes's)
 ------------------------------------------------------------------------- */
 
 void FixLbeD3Q19::check_drag_response()
