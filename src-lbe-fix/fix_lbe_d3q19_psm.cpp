@@ -20,7 +20,6 @@
 #include "domain.h"
 #include "error.h"
 #include "lbe_psm.h"
-#include "math_const.h"
 #include "memory.h"
 #include "neighbor.h"
 
