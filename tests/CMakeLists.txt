@@ -213,10 +213,16 @@ set_tests_properties(tools.calibrate PROPERTIES LABELS "example" TIMEOUT 600
 mca_add_example(example.brazilian brazilian "MCA_PLOT_ARGS='--check 0.10 0.25'"
                 "" "-var nd 12 -var nt 3 -var squeeze 0.003" 900)
 
-# tillage (first version): the peak draught within a factor 2.5 of the plane-strain wedge model
-# (measured 1.9): a smoke test of the example, not a validation (see its README)
-mca_add_example(example.tillage tillage "MCA_PLOT_ARGS='--check 2.5'"
-                "" "-var nx 16 -var nz 8 -var ndepth 3 -var travel 2" 900)
+# tillage: clay and sand beds cut by a rigid rough blade at 3 cm depth and 0.25 m/s, against
+# the McKyes-Ali wedge model (plane strain) with c and phi from the example's own periodic direct
+# shear tests of the same materials.  Steady mean draught (second half of the travel) over the
+# residual-strength wedge with the measured heap: clay 1.00, 0.95, 0.73 (seeds 4711, 11, 22),
+# sand 0.79, 0.77, 0.73; the planar wedge over-estimates a rough wall's passive force
+# (log-spiral: ~0.63 of it for delta = phi = 30 deg) and soil-cutting models are rated at
+# +-20-30 % against measured draughts: 0.6..1.25.
+mca_add_example(example.tillage tillage "MCA_PLOT_ARGS='--check 0.6 1.25'"
+                "MCA_SHEAR_STRESSES='1e3 4e3' MCA_SHEAR_ARGS='-var nx 6 -var ny 4 -var nz 6 -var slip 0.1'"
+                "-var nx 16 -var nz 8 -var ndepth 3 -var travel 2" 2400)
 
 # seepage-induced failure (pair mca + fix lbe_d3q19 couple drag): the bonded layer's failure
 # load against the maximum tensile strain criterion with its measured constrained modulus
