@@ -126,6 +126,14 @@ class FixLbeD3Q19 : public Fix {
   std::vector<double> drag_interp;                       // eps, u*, grad rho at atoms, 7 each
   std::vector<double> drag_eps, drag_cv_sum;             // per owned node
   std::vector<double> drag_beta, drag_vbar, drag_out;    // per owned node (kernel in/out)
+  // each automaton's interpolation stencil of this fluid step (local + ghost; nodes -1 where
+  // not owned, all -1 where it touches none of this rank's nodes): built once, used 4 times
+  struct DragStencil {
+    long nodes[8];
+    double weights[8];
+    bool touches;    // in the group and near enough to this rank's nodes (drag_stencil)
+  };
+  std::vector<DragStencil> drag_stencils;
   void couple_drag_setup();
   void couple_drag_forces();
   void check_drag_response();

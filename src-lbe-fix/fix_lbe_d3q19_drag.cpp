@@ -112,14 +112,23 @@ void FixLbeD3Q19::couple_drag_setup()
   long stencil[8];
   double weights[8];
 
+  // 0. the automata's stencils of this fluid step (nothing here for atoms out of the group or
+  // touching none of this rank's nodes)
+  drag_stencils.resize(nall);
+  for (int i = 0; i < nall; i++) {
+    DragStencil &st = drag_stencils[i];
+    st.touches = (mask[i] & groupbit) && drag_stencil(i, st.nodes, st.weights);
+    if (!st.touches) std::fill(st.nodes, st.nodes + 8, -1L);
+  }
+
   // 1. porosity of the owned nodes
   std::vector<double> solid(nodes, 0.0);
   for (int i = 0; i < nall; i++) {
-    if (!(mask[i] & groupbit)) continue;
+    const DragStencil &st = drag_stencils[i];
+    if (!st.touches) continue;
     const double volume = 4.0 / 3.0 * PI * std::pow(atom->radius[i], 3);
-    if (!drag_stencil(i, stencil, weights)) continue;
     for (int m = 0; m < 8; m++)
-      if (stencil[m] >= 0) solid[stencil[m]] += weights[m] * volume;
+      if (st.nodes[m] >= 0) solid[st.nodes[m]] += st.weights[m] * volume;
   }
   drag_eps.resize(nodes);
   for (size_t node = 0; node < nodes; node++)
@@ -129,13 +138,14 @@ void FixLbeD3Q19::couple_drag_setup()
   // the owners
   drag_interp.assign(size_t(INTERP_WIDTH) * atom->nmax, 0.0);
   for (int i = 0; i < nall; i++) {
-    if (!(mask[i] & groupbit) || !drag_stencil(i, stencil, weights)) continue;
+    const DragStencil &st = drag_stencils[i];
+    if (!st.touches) continue;
     double *interp = &drag_interp[size_t(INTERP_WIDTH) * i];
     for (int m = 0; m < 8; m++) {
-      if (stencil[m] < 0) continue;
-      interp[0] += weights[m] * drag_eps[stencil[m]];
+      if (st.nodes[m] < 0) continue;
+      interp[0] += st.weights[m] * drag_eps[st.nodes[m]];
       for (int d = 0; d < 3; d++)
-        interp[1 + d] += weights[m] * u_node[d * nodes + stencil[m]] * speed;
+        interp[1 + d] += st.weights[m] * u_node[d * nodes + st.nodes[m]] * speed;
     }
     if (!drag_pressure) continue;
     for (int d = 0; d < 3; d++) {
@@ -172,14 +182,16 @@ void FixLbeD3Q19::couple_drag_setup()
   // and the reaction -w F_p / dx^3 of the pressure-gradient forces
   std::vector<double> cv_sum(nodes, 0.0), cv_v(3 * nodes, 0.0), reaction(3 * nodes, 0.0);
   for (int i = 0; i < nall; i++) {
-    if (!(mask[i] & groupbit) || drag_cv[i] == 0.0 || !drag_stencil(i, stencil, weights)) continue;
+    if (drag_cv[i] == 0.0) continue;
+    const DragStencil &st = drag_stencils[i];
     for (int m = 0; m < 8; m++) {
-      if (stencil[m] < 0) continue;
-      const double share = weights[m] * drag_cv[i];
-      cv_sum[stencil[m]] += share;
+      const long node = st.nodes[m];
+      if (node < 0) continue;
+      const double share = st.weights[m] * drag_cv[i];
+      cv_sum[node] += share;
       for (int d = 0; d < 3; d++) {
-        cv_v[d * nodes + stencil[m]] += share * v[i][d];
-        reaction[d * nodes + stencil[m]] -= weights[m] * drag_fp[3 * i + d];
+        cv_v[d * nodes + node] += share * v[i][d];
+        reaction[d * nodes + node] -= st.weights[m] * drag_fp[3 * i + d];
       }
     }
   }
@@ -211,16 +223,15 @@ void FixLbeD3Q19::couple_drag_forces()
   const int nall = atom->nlocal + atom->nghost;
   const size_t nodes = rho_node.size();
   const double force_scale = rho0 * dx * dx * dx * dx / (dt_fluid * dt_fluid);
-  long stencil[8];
-  double weights[8];
   for (int i = 0; i < nall; i++) {
     for (int d = 0; d < 6; d++) hydro[i][d] = 0.0;
-    if (!(atom->mask[i] & groupbit) || drag_cv[i] == 0.0 || !drag_stencil(i, stencil, weights))
-      continue;
+    if (drag_cv[i] == 0.0) continue;
+    const DragStencil &st = drag_stencils[i];    // built by couple_drag_setup this fluid step
     for (int m = 0; m < 8; m++) {
-      if (stencil[m] < 0 || drag_cv_sum[stencil[m]] <= 0.0) continue;
-      const double share = -force_scale * weights[m] * drag_cv[i] / drag_cv_sum[stencil[m]];
-      for (int d = 0; d < 3; d++) hydro[i][d] += share * drag_out[d * nodes + stencil[m]];
+      const long node = st.nodes[m];
+      if (node < 0 || drag_cv_sum[node] <= 0.0) continue;
+      const double share = -force_scale * st.weights[m] * drag_cv[i] / drag_cv_sum[node];
+      for (int d = 0; d < 3; d++) hydro[i][d] += share * drag_out[d * nodes + node];
     }
   }
   comm_stage = STAGE_HYDRO;
