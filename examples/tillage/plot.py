@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Draught of examples/tillage: tillage.dat -> tillage.png, against the soil-cutting wedge model.
+"""Draught of examples/tillage: PREFIX.dat -> PREFIX.png, against the soil-cutting wedge model.
 
 Wedge model (McKyes & Ali 1977 without its side crescents, i.e. the plane-strain limit of a
 wide blade; Coulomb's passive wedge with cohesion): a vertical blade of depth d pushes a soil
@@ -8,12 +8,13 @@ Per unit width, with the wedge weight W = gamma d^2 cot(beta)/2, the cohesion fo
 C = c d / sin(beta) along the plane, friction phi on the plane and delta on the blade, the force
 balance gives the blade force
     P = [W + C (sin b + cos b cot(b + phi))] / (cos delta cot(b + phi) - sin delta),
-and the draught H = P cos(delta) minimised over beta; soil heaped up in front of the blade (the
-surcharge term of McKyes, measured in the run as the weight above the initial surface) adds to W (for delta = 0 it is Rankine's passive
+and the draught H = P cos(delta) minimised over beta (for delta = 0 it is Rankine's passive
 force gamma d^2 K_p/2 + 2 c d sqrt(K_p), K_p = tan^2(45 + phi/2), which the script checks).
-c and phi of the MCA material come from its periodic direct shear tests (in.shear, shear.py ->
-shear_fit.txt): the peak envelope describes the intact soil, the residual one the soil once
-sheared through.  The model is evaluated with both.
+Soil heaped up in front of the blade (McKyes's surcharge term; in.tillage measures its weight
+above the initial surface) adds to W.  c and phi of the MCA material come from its periodic
+direct shear tests (in.shear, shear.py -> shear_fit_MATERIAL.txt): the peak envelope describes
+the intact soil (the first failure), the residual one the soil once sheared through (steady
+cutting, with the heap).
 """
 import argparse
 import math
