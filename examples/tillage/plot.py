@@ -94,20 +94,23 @@ print(f"MCA {material} (shear tests): peak c = {c_peak/1e3:.2f} kPa, phi = "
       f"{math.degrees(phi_res):.1f} deg; blade friction delta = {math.degrees(delta):.1f} deg, "
       f"unit weight {gamma:.0f} N/m^3, depth {100*depth:.1f} cm, speed {speed:g} m/s")
 print(f"wedge model, peak c, phi: {model_peak:.0f} N/m (failure plane at "
-      f"{math.degrees(beta_peak):.1f} deg, rupture distance {100*depth/math.tan(beta_peak):.1f} cm; "
+      f"{math.degrees(beta_peak):.1f} deg, rupture distance "
+      f"{100*depth/math.tan(beta_peak):.1f} cm; "
       f"Rankine smooth blade {rankine:.0f} N/m); residual c, phi: {model_res0:.0f} N/m, with the "
       f"heap in front of the blade ({heap_steady:.1f} N/m over the second half) {model_res:.0f} "
       f"N/m (plane at {math.degrees(beta_res):.1f} deg, rupture distance "
       f"{100*depth/math.tan(beta_res):.1f} cm)")
 print(f"MCA: first failure (peak within {1000*depth:.0f} mm of travel) {draught[first]:.0f} N/m "
       f"at travel {1e3*travel[first]:.1f} mm (ratio to the peak model "
-      f"{draught[first]/model_peak:.2f}); highest peak {draught[peak]:.0f} N/m; mean over the travel "
+      f"{draught[first]/model_peak:.2f}); highest peak {draught[peak]:.0f} N/m; "
+      f"mean over the travel "
       f"{mean_all:.0f} N/m, over its second half {mean_steady:.0f} N/m (ratio to the residual "
       f"model {mean_steady/model_res:.2f}); bonds intact at the end {100*bonded[-1]:.0f} %")
 
 fig, ax = plt.subplots(figsize=(7, 4))
 ax.plot(1e3 * travel, draught, color="tab:brown", label="draught (MCA)")
-ax.axhline(model_peak, color="gray", ls="--", label=f"wedge model, peak c, phi: {model_peak:.0f} N/m")
+ax.axhline(model_peak, color="gray", ls="--",
+           label=f"wedge model, peak c, phi: {model_peak:.0f} N/m")
 ax.axhline(model_res, color="gray", ls=":",
            label=f"wedge model, residual c, phi, heap: {model_res:.0f} N/m")
 ax.plot(1e3 * travel[steady], np.full(steady.sum(), mean_steady), color="black", lw=1.2,
@@ -119,7 +122,8 @@ ax2.plot(1e3 * travel, bonded, ":", color="tab:blue")
 ax2.set_ylabel("fraction of bonds intact (dotted)")
 ax2.set_ylim(0, 1.05)
 ax.legend(loc="upper right")
-ax.set_title(f"Vertical blade, depth {100*depth:.0f} cm, {speed:g} m/s, {material} (pair_style mca)")
+ax.set_title(f"Vertical blade, depth {100*depth:.0f} cm, {speed:g} m/s, {material} "
+             "(pair_style mca)")
 fig.tight_layout()
 fig.savefig(args.prefix + ".png", dpi=120)
 failed = []

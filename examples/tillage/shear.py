@@ -1,12 +1,13 @@
 #!/usr/bin/python3
-"""Mohr-Coulomb envelope of the MCA clay from the periodic direct shear tests of in.shear.
+"""Mohr-Coulomb envelopes of an MCA material from the periodic direct shear tests of in.shear.
 
-Reads shear_MATERIAL_*.dat (one file per normal stress), takes for each the peak shear stress and the
-residual one (mean over slip >= `--residual-from` of the final slip, where the layer slides on
-its shear band), fits tau = c + sigma_n tan(phi) to each set by least squares and writes
-shear_fit_MATERIAL.txt (read by plot.py) and shear_MATERIAL.png (tau against slip, envelopes).
-The normal stress used is the mean of the held bottom layer's reaction over the same window as
-the stress it is paired with (it equals the applied sigma_n up to the platen's oscillations).
+Reads shear_MATERIAL_*.dat (one file per normal stress), takes for each the peak shear stress
+and the residual one (mean over slip >= `--residual-from` of the final slip, where the layer
+slides on its shear band), fits tau = c + sigma_n tan(phi) to each set by least squares and
+writes shear_fit_MATERIAL.txt (read by plot.py) and shear_MATERIAL.png (tau against slip, and
+the envelopes).  The peak is paired with the applied sigma_n, the residual with the mean of the
+held bottom layer's reaction over the same window (equal to sigma_n up to the platen's
+oscillations).
 """
 import argparse
 import glob
@@ -56,7 +57,8 @@ def fit(points):
 
 c_peak, phi_peak = fit(peaks)
 c_res, phi_res = fit(residuals)
-lines = [f"# periodic direct shear of the MCA {args.material} (in.shear), {len(tests)} normal stresses",
+lines = [f"# periodic direct shear of the MCA {args.material} (in.shear), "
+         f"{len(tests)} normal stresses",
          "# sigma_n[Pa] tau_peak[Pa] slip_at_peak[m] sigma_res[Pa] tau_res[Pa] tau_res_std[Pa]"]
 for (s, tp, sp), (sr, tr, dr) in zip(peaks, residuals):
     lines.append(f"# {s:.6g} {tp:.6g} {sp:.4g} {sr:.6g} {tr:.6g} {dr:.3g}")
