@@ -4,8 +4,10 @@
 # in the same binary, on 1 and 2 MPI ranks; fastest of three timed runs each ("Loop time" of
 # LAMMPS, node updates / second).  Next to them: the triad bandwidth of the same ranks (from
 # lbe_bench of the same build, if built) and the fraction of the D3Q19 roofline
-# 456 B per node update (DESIGN.md sec. 6; lbe_d3q19's own count, with density, u* and the
-# coupling force, is 544 B: multiply its fraction by 544/456).  Timing only: no pass/fail.
+# 456 B per node update with ordinary stores (DESIGN.md sec. 6: 19 reads, 19 writes, 19
+# write-allocate reads) against the ordinary-store triad: lb/fluid's model.  lbe_d3q19 writes
+# with streaming stores (336 B per update: bench/lbe_mlups.sh prints its own roofline
+# fraction); its 456 B column says how far it gets beyond that model.  Timing only: no pass/fail.
 #   bench/lb_fluid_compare.sh [lmp_mca=build-2025/lmp_mca] [N=64] [steps lbe=100] [steps lb/fluid=10]
 # lb/fluid needs every sub-domain a whole number of dx long with >= 5 nodes: N even, >= 10.
 set -euo pipefail

@@ -259,16 +259,17 @@ void FixLbeD3Q19::setup_lattice()
                "fix lbe_d3q19 couple psm: rank {} holds {} x {} x {} nodes, more than 2^32 - 1; "
                "use more ranks",
                comm->me, n[0], n[1], n[2]);
+  // rows start on a cache line (the halo node i = -1 ends the line before), whole lines
   stride[0] = 1;
-  stride[1] = n[0] + 2;
-  stride[2] = (n[0] + 2) * (n[1] + 2);
+  stride[1] = D3Q19::LINE * (1 + (n[0] + D3Q19::LINE) / D3Q19::LINE);
+  stride[2] = stride[1] * (n[1] + 2);
   ncell = stride[2] * (n[2] + 2);
   f.assign(size_t(Q) * ncell, 0.0);
   fnew.assign(size_t(Q) * ncell, 0.0);
   const size_t nodes = size_t(n[0]) * n[1] * n[2];
   rho_node.assign(nodes, 1.0);
   u_node.assign(3 * nodes, 0.0);
-  node_force.assign(3 * nodes, 0.0);
+  node_force.assign(couple == COUPLE_DRAG ? 3 * nodes : 0, 0.0);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -489,8 +490,12 @@ void FixLbeD3Q19::stream_collide()
         D3Q19::c[q][0] * stride[0] + D3Q19::c[q][1] * stride[1] + D3Q19::c[q][2] * stride[2];
   const int nx = n[0];
   const size_t nodes = rho_node.size();
-  row_buffer.resize(size_t(Q + 8) * nx);
+  // the row is computed in a buffer that stays in cache: pulled populations of wall rows
+  // (Q nx), post-collision populations (Q nx), rho and u* (4 nx); then streamed to fnew,
+  // rho_node and u_node
+  row_buffer.resize(size_t(2 * Q + 4) * nx);
   double *buffer = row_buffer.data();
+  double *out_buffer = buffer + size_t(Q) * nx, *field_buffer = out_buffer + size_t(Q) * nx;
   const bool wall_x_lo = wall[0] && lo[0] == 0,
              wall_x_hi = wall[1] && lo[0] + nx == global_cells[0];
   double partial[5] = {0.0, 0.0, 0.0, 0.0, 0.0}, umax2 = 0.0;
@@ -498,7 +503,6 @@ void FixLbeD3Q19::stream_collide()
   size_t next_solid = 0;    // solid_nodes are sorted by node, as the rows run
   D3Q19::Row row;
   row.nx = nx;
-  row.scratch = buffer + size_t(Q) * nx;
   for (int k = 0; k < n[2]; k++)
     for (int j = 0; j < n[1]; j++) {
       const int c0 = cell(0, j, k);
@@ -522,12 +526,13 @@ void FixLbeD3Q19::stream_collide()
           if (wall_x_hi) bounce_back(buffer, nx - 1, j, k);
         }
       }
-      for (int q = 0; q < Q; q++) row.fout[q] = &fnew[size_t(q) * ncell + c0];
+      for (int q = 0; q < Q; q++) row.fout[q] = out_buffer + size_t(q) * nx;
       for (int d = 0; d < 3; d++) {
-        row.force[d] = &node_force[d * nodes + node0];
-        row.ustar[d] = &u_node[d * nodes + node0];
+        // only couple drag sets per-node forces (the pure fluid skips reading zeros)
+        if (couple == COUPLE_DRAG) row.force[d] = &node_force[d * nodes + node0];
+        row.ustar[d] = field_buffer + size_t(d + 1) * nx;
       }
-      row.rho = &rho_node[node0];
+      row.rho = field_buffer;
       if (couple == COUPLE_DRAG) {
         row.beta = &drag_beta[node0];
         if (drag_displace) row.source = &drag_source[node0];
@@ -538,7 +543,12 @@ void FixLbeD3Q19::stream_collide()
       }
       collide_row_for_cpu(row, accel_lat, force_to_lattice, relax, partial, umax2);
       if (couple == COUPLE_PSM) correct_solid_nodes(row, relax, node0, next_solid);
+      for (int q = 0; q < Q; q++)
+        D3Q19::stream_copy(&fnew[size_t(q) * ncell + c0], row.fout[q], nx);
+      D3Q19::stream_copy(&rho_node[node0], row.rho, nx);
+      for (int d = 0; d < 3; d++) D3Q19::stream_copy(&u_node[d * nodes + node0], row.ustar[d], nx);
     }
+  D3Q19::store_fence();
   reduce_totals(partial, umax2);
 }
 

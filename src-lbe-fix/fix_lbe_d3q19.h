@@ -73,8 +73,9 @@ class FixLbeD3Q19 : public Fix {
   void initialize(const std::function<void(const double *x, double &rho, double *u)> &field);
   // advance the fluid by one step (what post_force does every nevery steps)
   void step();
-  // per-node external force density (coupling input, physical units force/volume), zero by
-  // default; component d of local node m at node_force[d * nodes + m]
+  // per-node external force density (coupling input, physical units force/volume) of
+  // couple drag, which sets it every fluid step; component d of local node m at
+  // node_force[d * nodes + m]; empty and not read in the other modes
   std::vector<double> node_force;
 
  private:
@@ -91,8 +92,8 @@ class FixLbeD3Q19 : public Fix {
   std::array<int, 6> wall;                        // 1 if face (xlo, xhi, ylo, ...) is a wall
   std::array<std::array<double, 3>, 6> wall_u;    // wall velocities (physical)
   int stride[3], ncell;                           // with one halo layer per side
-  std::vector<double> f, fnew;                    // populations, SoA: f[q * ncell + cell]
-  std::vector<double> rho_node, u_node;    // output fields (lattice units): u_node[d * nodes + m]
+  D3Q19::LineVector f, fnew;                      // populations, SoA: f[q * ncell + cell]
+  D3Q19::LineVector rho_node, u_node;    // output fields (lattice units): u_node[d * nodes + m]
   double totals[9];    // mass, momentum x y z, kinetic energy, Mach, hydrodynamic force x y z
 
   // couple psm: cells covered by automata, rebuilt every fluid step
@@ -152,11 +153,14 @@ class FixLbeD3Q19 : public Fix {
   enum { STAGE_HYDRO, STAGE_INTERPOLATE, STAGE_DRAG_COEFFICIENT };
   static constexpr int INTERP_WIDTH = 7;    // eps, u* x y z, grad rho x y z
   int comm_stage = STAGE_HYDRO;
-  std::vector<double> row_buffer;              // one row of pulled populations and kernel scratch
+  std::vector<double> row_buffer;    // one row: pulled and post-collision populations, fields
   std::vector<double> halo_send, halo_recv;    // halo exchange buffers
   double sublo_seen[3], subhi_seen[3];
 
-  int cell(int i, int j, int k) const { return (k + 1) * stride[2] + (j + 1) * stride[1] + i + 1; }
+  int cell(int i, int j, int k) const
+  {
+    return (k + 1) * stride[2] + (j + 1) * stride[1] + i + D3Q19::LINE;
+  }
   void setup_lattice();
   void exchange_halo();
   void stream_collide();

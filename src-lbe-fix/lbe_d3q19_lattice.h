@@ -11,7 +11,13 @@
 
 #include <array>
 #include <cstddef>
+#include <cstdint>
+#include <new>
 #include <utility>
+#include <vector>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 namespace LAMMPS_NS {
 namespace D3Q19 {
@@ -112,8 +118,9 @@ inline void collide(double *f, double rho, const double *u, const double *du, Re
 }
 
 /* ----------------------------------------------------------------------
-   Row kernel: collide() for the nx nodes of one lattice row at once, every loop running over
-   the nodes so that it vectorises (structure of arrays, directions unrolled at compile time).
+   Row kernel: collide() for the nx nodes of one lattice row, in one loop over the nodes whose
+   body handles all 19 directions of a node (unrolled at compile time), so that it vectorises
+   across the row with the node's populations in registers (structure of arrays in memory).
    For each pair (q, qbar = q + 1) with c_qbar = -c_q it relaxes the sum s = N_q + N_qbar
    towards s^eq = 2 w rho (1 + 9/2 (c.u)^2 - 3/2 u^2) at rate omega+ and the difference
    m = N_q - N_qbar towards m^eq = 6 w rho c.u at rate omega-, and adds the exact-difference
@@ -141,13 +148,13 @@ template <typename Fn> inline void for_each_pair(Fn &&fn)
 }
 
 struct Row {
-  int nx;                    // nodes in the row
-  const double *fin[Q];      // pulled populations of node i at fin[q][i]
-  double *fout[Q];           // post-collision populations of node i at fout[q][i]
-  const double *force[3];    // external force density per node (scaled by force_scale)
-  double *rho;               // out: density
-  double *ustar[3];          // out: half-step velocity u* = (j + F/2) / rho
-  double *scratch;           // at least 8 * nx doubles
+  int nx;                  // nodes in the row
+  const double *fin[Q];    // pulled populations of node i at fin[q][i]
+  double *fout[Q];         // post-collision populations of node i at fout[q][i]
+  // external force density per node (scaled by force_scale); null: none
+  const double *force[3] = {nullptr, nullptr, nullptr};
+  double *rho;         // out: density
+  double *ustar[3];    // out: half-step velocity u* = (j + F/2) / rho
   // optional implicit drag towards a solid velocity (unresolved coupling), null if none:
   // F_d = -beta (u* - vbar), beta = drag coefficient per volume * dt / rho0 per node, solved
   // with u* itself: F_d = -beta (u + F/(2 rho) - vbar) / (1 + beta / (2 rho))
@@ -170,50 +177,50 @@ inline void add_mass_at_rest(const Row &row)
   }
 }
 
-// accel: body acceleration (lattice units), so that F = rho * accel + force_scale * force
-inline void collide_row(const Row &row, const double *accel, double force_scale, Relaxation r)
+// NodeForce: row.force is read; Drag: row.beta, vbar and drag are used
+template <bool NodeForce, bool Drag>
+inline void collide_row_nodes(const Row &row, const double *accel, double force_scale, Relaxation r)
 {
   const int nx = row.nx;
-  const double *const *fin = row.fin;
-  double *rho = row.rho;
-  double *ux = row.scratch, *uy = ux + nx, *uz = uy + nx, *vx = uz + nx, *vy = vx + nx,
-         *vz = vy + nx, *usq = vz + nx, *vsq = usq + nx;
-  double *jx = row.ustar[0], *jy = row.ustar[1], *jz = row.ustar[2];
-
-  // moments: rho and j, accumulated pair by pair (j written to u* first)
-  LBE_VECTOR_LOOP
-  for (int i = 0; i < nx; i++) {
-    rho[i] = fin[0][i];
-    jx[i] = jy[i] = jz[i] = 0.0;
-  }
-  for_each_pair([&](auto p) {
-    constexpr int q = 2 * decltype(p)::value + 1;
-    const double *fq = fin[q], *fqbar = fin[q + 1];
-    LBE_VECTOR_LOOP
-    for (int i = 0; i < nx; i++) {
-      const double diff = fq[i] - fqbar[i];
-      rho[i] += fq[i] + fqbar[i];
-      if constexpr (c[q][0] != 0) jx[i] += c[q][0] * diff;
-      if constexpr (c[q][1] != 0) jy[i] += c[q][1] * diff;
-      if constexpr (c[q][2] != 0) jz[i] += c[q][2] * diff;
-    }
-  });
-
-  // velocities u = j / rho and v = u + F / rho, u* = u + F / (2 rho)
+  const double *in[Q];
+  double *out[Q];
+  for (int q = 0; q < Q; q++) in[q] = row.fin[q], out[q] = row.fout[q];
   const double *fx = row.force[0], *fy = row.force[1], *fz = row.force[2];
   const double *beta = row.beta, *vbx = row.vbar[0], *vby = row.vbar[1], *vbz = row.vbar[2];
   double *dgx = row.drag[0], *dgy = row.drag[1], *dgz = row.drag[2];
+  double *rho_out = row.rho, *usx = row.ustar[0], *usy = row.ustar[1], *usz = row.ustar[2];
+  const double ax = accel[0], ay = accel[1], az = accel[2], plus = r.plus;
+  const double plus_1 = r.plus - 1.0, minus_1 = r.minus - 1.0;
+  const double keep_rest = 1.0 - r.plus, keep_sum = 0.5 * keep_rest,
+               keep_diff = 0.5 * (1.0 - r.minus);
+
   LBE_VECTOR_LOOP
   for (int i = 0; i < nx; i++) {
-    const double inv = 1.0 / rho[i];
-    double dux = accel[0] + force_scale * fx[i] * inv;
-    double duy = accel[1] + force_scale * fy[i] * inv;
-    double duz = accel[2] + force_scale * fz[i] * inv;
-    if (beta) {
+    // moments rho and j, pair by pair
+    double rho = in[0][i], jx = 0.0, jy = 0.0, jz = 0.0;
+    for_each_pair([&](auto p) {
+      constexpr int q = 2 * decltype(p)::value + 1;
+      const double fq = in[q][i], fqbar = in[q + 1][i];
+      const double diff = fq - fqbar;
+      rho += fq + fqbar;
+      if constexpr (c[q][0] != 0) jx += c[q][0] * diff;
+      if constexpr (c[q][1] != 0) jy += c[q][1] * diff;
+      if constexpr (c[q][2] != 0) jz += c[q][2] * diff;
+    });
+
+    // velocities u = j / rho and v = u + F / rho, u* = u + F / (2 rho)
+    const double inv = 1.0 / rho;
+    double dux = ax, duy = ay, duz = az;
+    if constexpr (NodeForce) {
+      dux += force_scale * fx[i] * inv;
+      duy += force_scale * fy[i] * inv;
+      duz += force_scale * fz[i] * inv;
+    }
+    if constexpr (Drag) {
       const double implicit = beta[i] / (1.0 + 0.5 * beta[i] * inv);
-      const double fdx = -implicit * (jx[i] * inv + 0.5 * dux - vbx[i]);
-      const double fdy = -implicit * (jy[i] * inv + 0.5 * duy - vby[i]);
-      const double fdz = -implicit * (jz[i] * inv + 0.5 * duz - vbz[i]);
+      const double fdx = -implicit * (jx * inv + 0.5 * dux - vbx[i]);
+      const double fdy = -implicit * (jy * inv + 0.5 * duy - vby[i]);
+      const double fdz = -implicit * (jz * inv + 0.5 * duz - vbz[i]);
       dgx[i] = fdx;
       dgy[i] = fdy;
       dgz[i] = fdz;
@@ -221,55 +228,102 @@ inline void collide_row(const Row &row, const double *accel, double force_scale,
       duy += fdy * inv;
       duz += fdz * inv;
     }
-    ux[i] = jx[i] * inv;
-    uy[i] = jy[i] * inv;
-    uz[i] = jz[i] * inv;
-    vx[i] = ux[i] + dux;
-    vy[i] = uy[i] + duy;
-    vz[i] = uz[i] + duz;
-    usq[i] = ux[i] * ux[i] + uy[i] * uy[i] + uz[i] * uz[i];
-    vsq[i] = vx[i] * vx[i] + vy[i] * vy[i] + vz[i] * vz[i];
-    jx[i] = ux[i] + 0.5 * dux;
-    jy[i] = uy[i] + 0.5 * duy;
-    jz[i] = uz[i] + 0.5 * duz;
-  }
+    const double ux = jx * inv, uy = jy * inv, uz = jz * inv;
+    const double vx = ux + dux, vy = uy + duy, vz = uz + duz;
+    const double usq = ux * ux + uy * uy + uz * uz, vsq = vx * vx + vy * vy + vz * vz;
+    rho_out[i] = rho;
+    usx[i] = ux + 0.5 * dux;
+    usy[i] = uy + 0.5 * duy;
+    usz[i] = uz + 0.5 * duz;
 
-  // rest population
-  {
-    const double *f0 = fin[0];
-    double *out = row.fout[0];
-    LBE_VECTOR_LOOP
-    for (int i = 0; i < nx; i++) {
-      const double wrho = w[0] * rho[i];
-      const double eq = wrho * (1.0 - 1.5 * usq[i]);
-      out[i] = f0[i] - r.plus * (f0[i] - eq) - 1.5 * wrho * (vsq[i] - usq[i]);
-    }
-  }
-  // direction pairs
-  for_each_pair([&](auto p) {
-    constexpr int q = 2 * decltype(p)::value + 1;
-    constexpr double cx = c[q][0], cy = c[q][1], cz = c[q][2];
-    const double *fq = fin[q], *fqbar = fin[q + 1];
-    double *out = row.fout[q], *outbar = row.fout[q + 1];
-    LBE_VECTOR_LOOP
-    for (int i = 0; i < nx; i++) {
+    // relaxation and EDM terms collected, with K = omega+ - 3/2 (omega+ - 1) u^2 - 3/2 v^2:
+    //   rest:  N_0' = (1 - omega+) N_0 + w_0 rho K
+    //   pairs: s' / 2 = (1 - omega+) s / 2 + w rho (K + 9/2 ((omega+ - 1) (c.u)^2 + (c.v)^2)),
+    //          m' / 2 = (1 - omega-) m / 2 + 3 w rho ((omega- - 1) c.u + c.v)
+    const double K = plus - 1.5 * plus_1 * usq - 1.5 * vsq;
+    out[0][i] = keep_rest * in[0][i] + w[0] * rho * K;
+    const double wrho_axis = w[1] * rho, wrho_diagonal = w[7] * rho;
+    for_each_pair([&](auto p) {
+      constexpr int q = 2 * decltype(p)::value + 1;
+      constexpr double cx = c[q][0], cy = c[q][1], cz = c[q][2];
+      static_assert(w[q] == (q < 7 ? w[1] : w[7]), "D3Q19: two weight classes");
       double cu = 0.0, cv = 0.0;
-      if constexpr (cx != 0) cu += cx * ux[i], cv += cx * vx[i];
-      if constexpr (cy != 0) cu += cy * uy[i], cv += cy * vy[i];
-      if constexpr (cz != 0) cu += cz * uz[i], cv += cz * vz[i];
-      const double wrho2 = 2.0 * w[q] * rho[i];
-      const double sum_eq = wrho2 * (1.0 + 4.5 * cu * cu - 1.5 * usq[i]);
-      const double diff_eq = 3.0 * wrho2 * cu;
-      const double dsum = wrho2 * (4.5 * (cv * cv - cu * cu) - 1.5 * (vsq[i] - usq[i]));
-      const double ddiff = 3.0 * wrho2 * (cv - cu);
-      const double sum = fq[i] + fqbar[i], diff = fq[i] - fqbar[i];
-      const double sum_new = sum - r.plus * (sum - sum_eq) + dsum;
-      const double diff_new = diff - r.minus * (diff - diff_eq) + ddiff;
-      out[i] = 0.5 * (sum_new + diff_new);
-      outbar[i] = 0.5 * (sum_new - diff_new);
-    }
-  });
+      if constexpr (cx != 0) cu += cx * ux, cv += cx * vx;
+      if constexpr (cy != 0) cu += cy * uy, cv += cy * vy;
+      if constexpr (cz != 0) cu += cz * uz, cv += cz * vz;
+      const double wrho = q < 7 ? wrho_axis : wrho_diagonal;
+      const double fq = in[q][i], fqbar = in[q + 1][i];
+      const double half_sum =
+          keep_sum * (fq + fqbar) + wrho * (K + 4.5 * (plus_1 * cu * cu + cv * cv));
+      const double half_diff = keep_diff * (fq - fqbar) + 3.0 * wrho * (minus_1 * cu + cv);
+      out[q][i] = half_sum + half_diff;
+      out[q + 1][i] = half_sum - half_diff;
+    });
+  }
+}
+
+// accel: body acceleration (lattice units), so that F = rho * accel + force_scale * force
+inline void collide_row(const Row &row, const double *accel, double force_scale, Relaxation r)
+{
+  const bool node_force = row.force[0] != nullptr;
+  if (row.beta)
+    node_force ? collide_row_nodes<true, true>(row, accel, force_scale, r)
+               : collide_row_nodes<false, true>(row, accel, force_scale, r);
+  else
+    node_force ? collide_row_nodes<true, false>(row, accel, force_scale, r)
+               : collide_row_nodes<false, false>(row, accel, force_scale, r);
   if (row.source) add_mass_at_rest(row);
+}
+
+/* ----------------------------------------------------------------------
+   Streaming stores.  An ordinary store first reads the destination's cache line
+   (write-allocate): a third of a pull step's memory traffic.  The kernel computes a row in a
+   buffer that stays in cache and stream_copy() writes it back with non-temporal stores
+   (SSE2: every x86-64), which skip that read; they pay off only for whole cache lines, so the
+   lattice arrays are line-aligned (LineVector) and every row starts on a line.  Elsewhere, or
+   for a destination off a line, it is a plain copy.  store_fence() orders the streamed data
+   before anything another process could read.
+------------------------------------------------------------------------- */
+
+constexpr int LINE = 8;    // doubles per 64-byte cache line
+#if defined(__SSE2__)
+constexpr bool STREAMING_STORES = true;
+#else
+constexpr bool STREAMING_STORES = false;
+#endif
+
+template <typename T> struct LineAllocator {
+  using value_type = T;
+  LineAllocator() = default;
+  template <typename U> LineAllocator(const LineAllocator<U> &) {}
+  T *allocate(std::size_t n)
+  {
+    return static_cast<T *>(::operator new(n * sizeof(T), std::align_val_t(LINE * sizeof(double))));
+  }
+  void deallocate(T *p, std::size_t)
+  {
+    ::operator delete(p, std::align_val_t(LINE * sizeof(double)));
+  }
+  template <typename U> bool operator==(const LineAllocator<U> &) const { return true; }
+  template <typename U> bool operator!=(const LineAllocator<U> &) const { return false; }
+};
+using LineVector = std::vector<double, LineAllocator<double>>;
+
+inline void stream_copy(double *dst, const double *src, int n)
+{
+  int i = 0;
+#if defined(__SSE2__)
+  if (reinterpret_cast<std::uintptr_t>(dst) % (LINE * sizeof(double)) == 0)
+    for (; i + 1 < n; i += 2) _mm_stream_pd(dst + i, _mm_loadu_pd(src + i));
+#endif
+  for (; i < n; i++) dst[i] = src[i];
+}
+
+inline void store_fence()
+{
+#if defined(__SSE2__)
+  _mm_sfence();
+#endif
 }
 
 // sums over the nodes of a row (lattice units): mass, momentum x y z, kinetic energy, added to

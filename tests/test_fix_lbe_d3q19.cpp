@@ -60,8 +60,7 @@ TEST(D3Q19Kernel, ExactDifferenceForcingAddsExactlyTheForce)
 TEST(D3Q19Kernel, RowKernelEqualsNodeKernel)
 {
   constexpr int Q = D3Q19::Q, NX = 13;    // odd length: vector body and remainder both run
-  std::vector<double> fin(Q * NX), fout(Q * NX), scratch(8 * NX), rho(NX), ustar(3 * NX),
-      force(3 * NX);
+  std::vector<double> fin(Q * NX), fout(Q * NX), rho(NX), ustar(3 * NX), force(3 * NX);
   for (int i = 0; i < NX; i++) {
     const double u0[3] = {0.03 * std::sin(i), -0.02 * std::cos(2.0 * i), 0.01 * i / NX};
     for (int q = 0; q < Q; q++)
@@ -75,7 +74,6 @@ TEST(D3Q19Kernel, RowKernelEqualsNodeKernel)
   for (int q = 0; q < Q; q++) row.fin[q] = &fin[q * NX], row.fout[q] = &fout[q * NX];
   for (int d = 0; d < 3; d++) row.force[d] = &force[d * NX], row.ustar[d] = &ustar[d * NX];
   row.rho = rho.data();
-  row.scratch = scratch.data();
   for (auto relax : {D3Q19::bgk(0.7), D3Q19::trt(1.3, 3.0 / 16.0)}) {
     D3Q19::collide_row(row, accel, scale, relax);
     for (int i = 0; i < NX; i++) {
