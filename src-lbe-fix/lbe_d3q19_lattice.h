@@ -18,6 +18,9 @@
 #if defined(__SSE2__)
 #include <emmintrin.h>
 #endif
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
 
 namespace LAMMPS_NS {
 namespace D3Q19 {
@@ -296,16 +299,33 @@ template <typename T> struct LineAllocator {
   using value_type = T;
   LineAllocator() = default;
   template <typename U> LineAllocator(const LineAllocator<U> &) {}
+  // large arrays on 2 MB boundaries, offered to the kernel as transparent huge pages: the pull
+  // step walks 19 + 23 streams, a page each per few rows with 4 kB pages
+  static constexpr std::size_t HUGE_PAGE = std::size_t(2) << 20;
+  static std::size_t alignment(std::size_t n)
+  {
+    return n * sizeof(T) >= 2 * HUGE_PAGE ? HUGE_PAGE : LINE * sizeof(double);
+  }
   T *allocate(std::size_t n)
   {
-    return static_cast<T *>(::operator new(n * sizeof(T), std::align_val_t(LINE * sizeof(double))));
+    void *p = ::operator new(n * sizeof(T), std::align_val_t(alignment(n)));
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+    if (alignment(n) == HUGE_PAGE) madvise(p, n * sizeof(T), MADV_HUGEPAGE);
+#endif
+    return static_cast<T *>(p);
   }
-  void deallocate(T *p, std::size_t)
+  void deallocate(T *p, std::size_t n)
   {
-    ::operator delete(p, std::align_val_t(LINE * sizeof(double)));
+    ::operator delete(p, std::align_val_t(alignment(n)));
   }
-  template <typename U> bool operator==(const LineAllocator<U> &) const { return true; }
-  template <typename U> bool operator!=(const LineAllocator<U> &) const { return false; }
+  template <typename U> bool operator==(const LineAllocator<U> &) const
+  {
+    return true;
+  }
+  template <typename U> bool operator!=(const LineAllocator<U> &) const
+  {
+    return false;
+  }
 };
 using LineVector = std::vector<double, LineAllocator<double>>;
 
