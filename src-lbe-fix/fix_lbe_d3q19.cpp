@@ -493,7 +493,7 @@ void FixLbeD3Q19::stream_collide()
   // the row is computed in a buffer that stays in cache: pulled populations of wall rows
   // (Q nx), post-collision populations (Q nx), rho and u* (4 nx); then streamed to fnew,
   // rho_node and u_node
-  row_buffer.resize(size_t(2 * Q + 4) * nx);
+  row_buffer.resize(size_t(2 * Q + 4) * nx + D3Q19::LINE);    // + the last line of stream_row
   double *buffer = row_buffer.data();
   double *out_buffer = buffer + size_t(Q) * nx, *field_buffer = out_buffer + size_t(Q) * nx;
   const bool wall_x_lo = wall[0] && lo[0] == 0,
@@ -543,8 +543,7 @@ void FixLbeD3Q19::stream_collide()
       }
       collide_row_for_cpu(row, accel_lat, force_to_lattice, relax, partial, umax2);
       if (couple == COUPLE_PSM) correct_solid_nodes(row, relax, node0, next_solid);
-      for (int q = 0; q < Q; q++)
-        D3Q19::stream_copy(&fnew[size_t(q) * ncell + c0], row.fout[q], nx);
+      for (int q = 0; q < Q; q++) D3Q19::stream_row(&fnew[size_t(q) * ncell + c0], row.fout[q], nx);
       D3Q19::stream_copy(&rho_node[node0], row.rho, nx);
       for (int d = 0; d < 3; d++) D3Q19::stream_copy(&u_node[d * nodes + node0], row.ustar[d], nx);
     }

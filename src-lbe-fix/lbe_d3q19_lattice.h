@@ -283,7 +283,8 @@ inline void collide_row(const Row &row, const double *accel, double force_scale,
    (write-allocate): a third of a pull step's memory traffic.  The kernel computes a row in a
    buffer that stays in cache and stream_copy() writes it back with non-temporal stores
    (SSE2: every x86-64), which skip that read; they pay off only for whole cache lines, so the
-   lattice arrays are line-aligned (LineVector) and every row starts on a line.  Elsewhere, or
+   lattice arrays are line-aligned (LineVector), every row starts on a line and a row's last,
+   partial line is written the ordinary way.  Elsewhere, or
    for a destination off a line, it is a plain copy.  store_fence() orders the streamed data
    before anything another process could read.
 ------------------------------------------------------------------------- */
@@ -333,10 +334,21 @@ inline void stream_copy(double *dst, const double *src, int n)
 {
   int i = 0;
 #if defined(__SSE2__)
+  // whole lines only: a partly written line leaves the write-combining buffer as a slow
+  // partial write, so the tail of a row takes ordinary stores
   if (reinterpret_cast<std::uintptr_t>(dst) % (LINE * sizeof(double)) == 0)
-    for (; i + 1 < n; i += 2) _mm_stream_pd(dst + i, _mm_loadu_pd(src + i));
+    for (const int whole = n - n % LINE; i < whole; i += 2)
+      _mm_stream_pd(dst + i, _mm_loadu_pd(src + i));
 #endif
   for (; i < n; i++) dst[i] = src[i];
+}
+
+// a lattice row of n values into a padded row that starts a cache line: the rest of the last
+// line is written too (with whatever src holds there), so every line is streamed whole; the
+// slots after a row are its x halo (refilled before it is read) and padding
+inline void stream_row(double *dst, const double *src, int n)
+{
+  stream_copy(dst, src, (n + LINE - 1) / LINE * LINE);
 }
 
 inline void store_fence()

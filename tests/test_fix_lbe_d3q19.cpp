@@ -10,7 +10,9 @@
 #include "lbe_d3q19_lattice.h"
 #include "modify.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <fstream>
 #include <vector>
@@ -92,6 +94,45 @@ TEST(D3Q19Kernel, RowKernelEqualsNodeKernel)
       for (int q = 0; q < Q; q++) EXPECT_NEAR(fout[q * NX + i], f[q], 1e-15) << "q " << q;
     }
   }
+}
+
+/* ----------------------------------------------------------------------
+   the write-back of a row: stream_copy() writes exactly the n values, to line-aligned and
+   unaligned destinations alike (streaming stores only on whole aligned lines); stream_row()
+   fills the rest of the last line and not a slot more; lattice arrays start on a cache line,
+   large ones on a 2 MB huge page
+------------------------------------------------------------------------- */
+
+TEST(D3Q19Kernel, StreamingWriteBackCopiesExactly)
+{
+  constexpr int L = D3Q19::LINE;
+  std::vector<double> src(4 * L + 3);
+  for (size_t i = 0; i < src.size(); i++) src[i] = 1.0 + 0.25 * double(i);
+  D3Q19::LineVector dst(8 * L);
+  EXPECT_EQ(reinterpret_cast<std::uintptr_t>(dst.data()) % (L * sizeof(double)), 0u);
+  for (int shift : {0, 1, 3, L}) {
+    for (int n = 0; n <= int(src.size()); n++) {
+      std::fill(dst.begin(), dst.end(), -1.0);
+      D3Q19::stream_copy(dst.data() + shift, src.data(), n);
+      D3Q19::store_fence();
+      for (int i = 0; i < int(dst.size()); i++) {
+        const bool inside = i >= shift && i < shift + n;
+        ASSERT_EQ(dst[i], inside ? src[i - shift] : -1.0) << "shift " << shift << " n " << n;
+      }
+    }
+  }
+  for (int n = 1; n <= 2 * L + 1; n++) {
+    std::fill(dst.begin(), dst.end(), -1.0);
+    D3Q19::stream_row(dst.data() + L, src.data(), n);
+    D3Q19::store_fence();
+    const int written = (n + L - 1) / L * L;
+    for (int i = 0; i < int(dst.size()); i++) {
+      const bool inside = i >= L && i < L + written;
+      ASSERT_EQ(dst[i], inside ? src[i - L] : -1.0) << "n " << n;
+    }
+  }
+  D3Q19::LineVector large(size_t(1) << 20);    // 8 MB
+  EXPECT_EQ(reinterpret_cast<std::uintptr_t>(large.data()) % (size_t(2) << 20), 0u);
 }
 
 class FixLbe : public MCATest::LammpsTest {
