@@ -6,8 +6,10 @@
    streaming stores (no write-allocate read): 42 doubles = 336 bytes.  The triad is measured
    the same way (streaming stores: 2 reads + 1 write = 24 bytes per element).  Without
    streaming stores (not x86-64) each write also reads its line: 65 doubles = 520 bytes.
-   The fluid step is timed three times and the fastest counts, as the best of five for the
-   triad: on a shared machine the least disturbed run is the one that measures the code.
+   The fluid step is timed three times and the fastest counts, as the best of ten for the
+   triad: on a shared machine the least disturbed run is the one that measures the code.  With
+   P > 1 ranks rank 0 also times the box alone, alternating with the P-rank runs (a machine's
+   speed drifts between separate jobs), and the parallel efficiency is printed.
    Usage: mpirun -np P lbe_bench [N=128] [steps=20] [processor grid, default "* * *"]
 ------------------------------------------------------------------------- */
 
@@ -65,50 +67,97 @@ static double triad_bandwidth(MPI_Comm comm, bool streaming)
   return (streaming ? 3.0 : 4.0) * sizeof(double) * n * nprocs / best;
 }
 
+// a periodic N^3 fluid on the ranks of comm (processor grid: "* * *" or e.g. "1 2 1"), one
+// step run
+static LAMMPS *make_fluid(MPI_Comm comm, int N, const std::string &grid)
+{
+  const char *args[] = {"lbe_bench", "-log", "none", "-screen", "none", "-nocite"};
+  auto *lmp = new LAMMPS(6, const_cast<char **>(args), comm);
+  MCAStyles::register_all(lmp);
+  const std::string n = std::to_string(N);
+  for (const std::string &line :
+       {std::string("units lj"), std::string("atom_style atomic"), std::string("boundary p p p"),
+        "processors " + grid, "region box block 0 " + n + " 0 " + n + " 0 " + n,
+        std::string("create_box 1 box"), std::string("mass 1 1.0"), std::string("timestep 1.0"),
+        std::string("fix lb all lbe_d3q19 dx 1.0 rho 1.0 nu 0.1"), std::string("run 1")})
+    lmp->input->one(line);
+  return lmp;
+}
+
+// seconds for `steps` fluid steps on all ranks of comm
+static double time_run(LAMMPS *lmp, MPI_Comm comm, int steps)
+{
+  MPI_Barrier(comm);
+  const double t0 = MPI_Wtime();
+  lmp->input->one("run " + std::to_string(steps) + " pre no post no");
+  MPI_Barrier(comm);
+  return MPI_Wtime() - t0;
+}
+
+static void report(const char *what, int N, int steps, double seconds, int ranks, double bandwidth)
+{
+  const bool streaming = LAMMPS_NS::D3Q19::STREAMING_STORES;
+  const double mlups = double(N) * N * N * steps / seconds / 1e6;
+  const double bytes = streaming ? 336.0 : 520.0, roofline = bandwidth / bytes / 1e6;
+  printf("%s: %.2f MLUPS (%.2f per rank); triad (%s) %.2f GB/s; %g B per node update -> roofline "
+         "%.1f MLUPS; fraction %.0f %%\n",
+         what, mlups, mlups / ranks, streaming ? "streaming stores" : "with write-allocate",
+         bandwidth / 1e9, bytes, roofline, 100.0 * mlups / roofline);
+}
+
 int main(int argc, char **argv)
 {
   MPI_Init(&argc, &argv);
   const int N = argc > 1 ? atoi(argv[1]) : 128;
   const int steps = argc > 2 ? atoi(argv[2]) : 20;
-  const char *args[] = {"lbe_bench", "-log", "none", "-screen", "none", "-nocite"};
-  auto *lmp = new LAMMPS(6, const_cast<char **>(args), MPI_COMM_WORLD);
-  MCAStyles::register_all(lmp);
-  const std::string n = std::to_string(N);
-  for (const std::string &line :
-       {std::string("units lj"), std::string("atom_style atomic"), std::string("boundary p p p"),
-        std::string("processors ") + (argc > 3 ? argv[3] : "* * *"),
-        "region box block 0 " + n + " 0 " + n + " 0 " + n, std::string("create_box 1 box"),
-        std::string("mass 1 1.0"), std::string("timestep 1.0"),
-        std::string("fix lb all lbe_d3q19 dx 1.0 rho 1.0 nu 0.1"), std::string("run 1")})
-    lmp->input->one(line);
-  // best of three timed runs, as for the triad below (the same rule on both sides)
-  double elapsed = 1e30;
-  for (int rep = 0; rep < 3; rep++) {
-    MPI_Barrier(MPI_COMM_WORLD);
-    const double t0 = MPI_Wtime();
-    lmp->input->one("run " + std::to_string(steps) + " pre no post no");
-    MPI_Barrier(MPI_COMM_WORLD);
-    elapsed = std::min(elapsed, MPI_Wtime() - t0);
-  }
-  delete lmp;
-
-  const bool streaming = LAMMPS_NS::D3Q19::STREAMING_STORES;
-  const double bandwidth = triad_bandwidth(MPI_COMM_WORLD, streaming);
-  const double bandwidth_allocate = triad_bandwidth(MPI_COMM_WORLD, false);
+  const std::string grid = argc > 3 ? argv[3] : "* * *";
   int me = 0, nprocs = 1;
   MPI_Comm_rank(MPI_COMM_WORLD, &me);
   MPI_Comm_size(MPI_COMM_WORLD, &nprocs);
+  // with several ranks, rank 0 also runs the same box alone (the others idle), alternating
+  // with the run of all ranks, so that both see the same state of a shared machine
+  const bool compare = nprocs > 1;
+  MPI_Comm solo = MPI_COMM_NULL;
+  if (compare) MPI_Comm_split(MPI_COMM_WORLD, me == 0 ? 0 : MPI_UNDEFINED, 0, &solo);
+  LAMMPS *all = make_fluid(MPI_COMM_WORLD, N, grid);
+  LAMMPS *alone = solo != MPI_COMM_NULL ? make_fluid(solo, N, "* * *") : nullptr;
+  // best of three timed runs each, as for the triads (the same rule on both sides)
+  double best_all = 1e30, best_alone = 1e30;
+  for (int rep = 0; rep < 3; rep++) {
+    if (compare) {
+      MPI_Barrier(MPI_COMM_WORLD);
+      if (alone) best_alone = std::min(best_alone, time_run(alone, solo, steps));
+      MPI_Barrier(MPI_COMM_WORLD);
+    }
+    best_all = std::min(best_all, time_run(all, MPI_COMM_WORLD, steps));
+  }
+  delete alone;
+  delete all;
+
+  const bool streaming = LAMMPS_NS::D3Q19::STREAMING_STORES;
+  double bandwidth_all = 0.0, bandwidth_alone = 0.0;
+  for (int rep = 0; rep < 2; rep++) {
+    if (compare) {
+      MPI_Barrier(MPI_COMM_WORLD);
+      if (solo != MPI_COMM_NULL)
+        bandwidth_alone = std::max(bandwidth_alone, triad_bandwidth(solo, streaming));
+      MPI_Barrier(MPI_COMM_WORLD);
+    }
+    bandwidth_all = std::max(bandwidth_all, triad_bandwidth(MPI_COMM_WORLD, streaming));
+  }
+  const double bandwidth_allocate = triad_bandwidth(MPI_COMM_WORLD, false);
+  if (solo != MPI_COMM_NULL) MPI_Comm_free(&solo);
   if (me == 0) {
-    const double mlups = double(N) * N * N * steps / elapsed / 1e6;
-    const double bytes = streaming ? 336.0 : 520.0, roofline = bandwidth / bytes / 1e6;
-    printf("lbe_d3q19 %d^3 periodic, %d ranks, %d steps: %.2f MLUPS (%.2f per rank)\n", N, nprocs,
-           steps, mlups, mlups / nprocs);
-    printf("triad bandwidth (%s) %.2f GB/s; %g B per node update -> roofline "
-           "%.1f MLUPS; fraction %.0f %%\n",
-           streaming ? "streaming stores" : "with write-allocate", bandwidth / 1e9, bytes, roofline,
-           100.0 * mlups / roofline);
-    printf("triad bandwidth (with write-allocate) %.2f GB/s (ordinary stores)\n",
-           bandwidth_allocate / 1e9);
+    printf("lbe_d3q19 %d^3 periodic, %d steps, processors %s, best of 3 timed runs%s\n", N, steps,
+           grid.c_str(), compare ? " (1 rank and all ranks alternately)" : "");
+    if (compare) report("1 rank ", N, steps, best_alone, 1, bandwidth_alone);
+    const std::string what = std::to_string(nprocs) + (nprocs > 1 ? " ranks" : " rank ");
+    report(what.c_str(), N, steps, best_all, nprocs, bandwidth_all);
+    if (compare)
+      printf("parallel efficiency on %d ranks: %.0f %% (MLUPS / (%d x MLUPS of 1 rank))\n", nprocs,
+             100.0 * best_alone / (nprocs * best_all), nprocs);
+    printf("triad bandwidth (with write-allocate) %.2f GB/s (ordinary stores, %d ranks)\n",
+           bandwidth_allocate / 1e9, nprocs);
   }
   MPI_Finalize();
   return 0;
