@@ -91,8 +91,8 @@ class FixLbeD3Q19 : public Fix {
   int collision_trt;
   std::array<int, 6> wall;                        // 1 if face (xlo, xhi, ylo, ...) is a wall
   std::array<std::array<double, 3>, 6> wall_u;    // wall velocities (physical)
-  int stride[3], ncell;                           // with one halo layer per side
-  D3Q19::LineVector f, fnew;                      // populations, SoA: f[q * ncell + cell]
+  int stride[3], ncell;         // one halo layer per side; x rows padded to whole cache lines
+  D3Q19::LineVector f, fnew;    // populations, SoA: f[q * ncell + cell]
   D3Q19::LineVector rho_node, u_node;    // output fields (lattice units): u_node[d * nodes + m]
   double totals[9];    // mass, momentum x y z, kinetic energy, Mach, hydrodynamic force x y z
 

@@ -56,7 +56,7 @@ TEST(D3Q19Kernel, ExactDifferenceForcingAddsExactlyTheForce)
 
 /* ----------------------------------------------------------------------
    the row kernel the fix runs is the node kernel above, node by node (to round-off), for
-   BGK and TRT, with a body acceleration and a per-node force
+   BGK and TRT, with a body acceleration, with and without a per-node force
 ------------------------------------------------------------------------- */
 
 TEST(D3Q19Kernel, RowKernelEqualsNodeKernel)
@@ -76,24 +76,27 @@ TEST(D3Q19Kernel, RowKernelEqualsNodeKernel)
   for (int q = 0; q < Q; q++) row.fin[q] = &fin[q * NX], row.fout[q] = &fout[q * NX];
   for (int d = 0; d < 3; d++) row.force[d] = &force[d * NX], row.ustar[d] = &ustar[d * NX];
   row.rho = rho.data();
-  for (auto relax : {D3Q19::bgk(0.7), D3Q19::trt(1.3, 3.0 / 16.0)}) {
-    D3Q19::collide_row(row, accel, scale, relax);
-    for (int i = 0; i < NX; i++) {
-      double f[Q], r, j[3], u[3], du[3];
-      for (int q = 0; q < Q; q++) f[q] = fin[q * NX + i];
-      D3Q19::moments(f, r, j);
-      for (int d = 0; d < 3; d++) {
-        const double total_force = r * accel[d] + scale * force[d * NX + i];
-        u[d] = j[d] / r;
-        du[d] = total_force / r;
-        EXPECT_NEAR(ustar[d * NX + i], (j[d] + 0.5 * total_force) / r, 1e-15);
+  // with per-node forces, and without (row.force null: the pure fluid's kernel)
+  for (bool node_force : {true, false})
+    for (auto relax : {D3Q19::bgk(0.7), D3Q19::trt(1.3, 3.0 / 16.0)}) {
+      for (int d = 0; d < 3; d++) row.force[d] = node_force ? &force[d * NX] : nullptr;
+      D3Q19::collide_row(row, accel, scale, relax);
+      for (int i = 0; i < NX; i++) {
+        double f[Q], r, j[3], u[3], du[3];
+        for (int q = 0; q < Q; q++) f[q] = fin[q * NX + i];
+        D3Q19::moments(f, r, j);
+        for (int d = 0; d < 3; d++) {
+          const double total_force = r * accel[d] + (node_force ? scale * force[d * NX + i] : 0.0);
+          u[d] = j[d] / r;
+          du[d] = total_force / r;
+          EXPECT_NEAR(ustar[d * NX + i], (j[d] + 0.5 * total_force) / r, 1e-15);
+        }
+        EXPECT_NEAR(rho[i], r, 1e-15);
+        D3Q19::collide(f, r, u, du, relax);
+        // same algebra, other evaluation order: a few ulp of populations below 1
+        for (int q = 0; q < Q; q++) EXPECT_NEAR(fout[q * NX + i], f[q], 1e-15) << "q " << q;
       }
-      EXPECT_NEAR(rho[i], r, 1e-15);
-      D3Q19::collide(f, r, u, du, relax);
-      // same algebra, other evaluation order: a few ulp of populations below 1
-      for (int q = 0; q < Q; q++) EXPECT_NEAR(fout[q * NX + i], f[q], 1e-15) << "q " << q;
     }
-  }
 }
 
 /* ----------------------------------------------------------------------
