@@ -283,10 +283,11 @@ inline void collide_row(const Row &row, const double *accel, double force_scale,
    (write-allocate): a third of a pull step's memory traffic.  The kernel computes a row in a
    buffer that stays in cache and stream_copy() writes it back with non-temporal stores
    (SSE2: every x86-64), which skip that read; they pay off only for whole cache lines, so the
-   lattice arrays are line-aligned (LineVector), every row starts on a line and a row's last,
-   partial line is written the ordinary way.  Elsewhere, or
-   for a destination off a line, it is a plain copy.  store_fence() orders the streamed data
-   before anything another process could read.
+   lattice arrays are line-aligned (LineVector), every lattice row starts on a line and is
+   streamed to the end of its last line (stream_row: rows are padded); in a dense array a row's
+   partial last line is written the ordinary way.  Elsewhere, or for a destination off a line,
+   it is a plain copy.  store_fence() orders the streamed data before anything another process
+   could read.
 ------------------------------------------------------------------------- */
 
 constexpr int LINE = 8;    // doubles per 64-byte cache line
