@@ -503,6 +503,9 @@ void FixLbeD3Q19::stream_collide()
   size_t next_solid = 0;    // solid_nodes are sorted by node, as the rows run
   D3Q19::Row row;
   row.nx = nx;
+  for (int q = 0; q < Q; q++) row.fout[q] = out_buffer + size_t(q) * nx;
+  for (int d = 0; d < 3; d++) row.ustar[d] = field_buffer + size_t(d + 1) * nx;
+  row.rho = field_buffer;
   for (int k = 0; k < n[2]; k++)
     for (int j = 0; j < n[1]; j++) {
       const int c0 = cell(0, j, k);
@@ -526,17 +529,12 @@ void FixLbeD3Q19::stream_collide()
           if (wall_x_hi) bounce_back(buffer, nx - 1, j, k);
         }
       }
-      for (int q = 0; q < Q; q++) row.fout[q] = out_buffer + size_t(q) * nx;
-      for (int d = 0; d < 3; d++) {
-        // only couple drag sets per-node forces (the pure fluid skips reading zeros)
-        if (couple == COUPLE_DRAG) row.force[d] = &node_force[d * nodes + node0];
-        row.ustar[d] = field_buffer + size_t(d + 1) * nx;
-      }
-      row.rho = field_buffer;
       if (couple == COUPLE_DRAG) {
         row.beta = &drag_beta[node0];
         if (drag_displace) row.source = &drag_source[node0];
         for (int d = 0; d < 3; d++) {
+          // only couple drag sets per-node forces (the pure fluid skips reading zeros)
+          row.force[d] = &node_force[d * nodes + node0];
           row.vbar[d] = &drag_vbar[d * nodes + node0];
           row.drag[d] = &drag_out[d * nodes + node0];
         }
