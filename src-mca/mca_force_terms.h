@@ -149,6 +149,40 @@ inline double von_mises_stress(const double *s)
   return std::sqrt(3.0 * J2);
 }
 
+// largest and smallest principal stresses of a symmetric tensor (xx yy zz xy xz yz): the
+// eigenvalues of the 3x3 matrix in closed form (trigonometric solution of its characteristic
+// cubic in terms of the deviator's invariants J2 and J3)
+inline void principal_stress_range(const double *s, double &s_max, double &s_min)
+{
+  const double m = mean_stress(s);
+  const double dxx = s[0] - m, dyy = s[1] - m, dzz = s[2] - m;
+  const double J2 =
+      0.5 * (dxx * dxx + dyy * dyy + dzz * dzz) + s[3] * s[3] + s[4] * s[4] + s[5] * s[5];
+  if (J2 <= 0.0) {
+    s_max = s_min = m;
+    return;
+  }
+  const double J3 = dxx * (dyy * dzz - s[5] * s[5]) - s[3] * (s[3] * dzz - s[5] * s[4]) +
+                    s[4] * (s[3] * s[5] - dyy * s[4]);
+  // Lode angle theta in [0, pi/3]: cos(3 theta) = (3 sqrt(3) / 2) J3 / J2^(3/2)
+  const double c3 = std::max(-1.0, std::min(1.0, 1.5 * std::sqrt(3.0) * J3 / (J2 * std::sqrt(J2))));
+  const double theta = std::acos(c3) / 3.0, radius = 2.0 * std::sqrt(J2 / 3.0);
+  s_max = m + radius * std::cos(theta);
+  s_min = m + radius * std::cos(theta + 2.0 * PI / 3.0);
+}
+
+// Mohr-Coulomb envelope with a tension cut-off, principal stresses s_max >= s_min (tension
+// positive): failure when s_max >= sigma_t, or when the largest shear stress (s_max - s_min)/2
+// reaches c cos(phi) - sin(phi) (s_max + s_min)/2 (uniaxial compressive strength
+// 2 c cos(phi) / (1 - sin(phi)))
+inline bool mohr_coulomb_exceeded(double s_max, double s_min, double sigma_t, double cohesion,
+                                  double phi_radians)
+{
+  if (s_max >= sigma_t) return true;
+  return 0.5 * (s_max - s_min) >=
+         cohesion * std::cos(phi_radians) - std::sin(phi_radians) * 0.5 * (s_max + s_min);
+}
+
 // torque on the automaton with lever arm q from tangential force f_t on i: q n x f_t
 inline Vec3 contact_torque(double q, const Vec3 &n, const Vec3 &f_t)
 {

@@ -607,12 +607,27 @@ bool PairMCA::bond_strength_exceeded(const Coeffs &c, double sigma, double tau)
 }
 
 /* ----------------------------------------------------------------------
-   break stress, after the forces of a step: a bond breaks when the Drucker-Prager equivalent
-   stress of the pair, sigma_eq = (1 + a)/2 sigma_vM + 3 (a - 1)/2 sigma_mean with a =
-   sigma_c / sigma_t (equal to sigma_c in uniaxial compression and in uniaxial tension to
-   sigma_t), of the mean (sigma_i + sigma_j) / 2 of the two automata's stresses reaches
-   sigma_c.  The pair's stress is the same on both ranks of a boundary pair.
+   break stress|mohr, after the forces of a step, on the pair's stress: the mean
+   (sigma_i + sigma_j) / 2 of the two automata's stresses (the same on both ranks of a boundary
+   pair).  stress: a bond breaks when the Drucker-Prager equivalent stress sigma_eq = (1 + a)/2
+   sigma_vM + 3 (a - 1)/2 sigma_mean, a = sigma_c / sigma_t (equal to sigma_c in uniaxial
+   compression and in uniaxial tension to sigma_t), reaches sigma_c.  mohr: when the largest
+   principal stress reaches sigma_t or the Mohr circle of the largest and smallest ones touches
+   the envelope tau = c - sigma_n tan(phi) (MCA::mohr_coulomb_exceeded).
 ------------------------------------------------------------------------- */
+
+bool PairMCA::pair_stress_exceeded(const Coeffs &c, const double *pair_stress)
+{
+  if (c.failure == FAIL_STRESS) {
+    const double a = c.sigma_c / c.sigma_t;
+    const double equivalent = 0.5 * (1.0 + a) * MCA::von_mises_stress(pair_stress) +
+                              1.5 * (a - 1.0) * MCA::mean_stress(pair_stress);
+    return equivalent >= c.sigma_c;
+  }
+  double s_max, s_min;
+  MCA::principal_stress_range(pair_stress, s_max, s_min);
+  return MCA::mohr_coulomb_exceeded(s_max, s_min, c.sigma_t, c.cohesion, c.phi * MCA::PI / 180.0);
+}
 
 void PairMCA::break_by_stress()
 {
@@ -624,13 +639,10 @@ void PairMCA::break_by_stress()
     const int mi = pair_entry[2 * p], mj = pair_entry[2 * p + 1];
     if (mi < 0 || !avec->entry(i, mi).bonded()) return;
     const Coeffs &c = param[type[i]][type[j]];
-    if (c.failure != FAIL_STRESS) return;
+    if (c.failure != FAIL_STRESS && c.failure != FAIL_MOHR) return;
     double pair_stress[6];
     for (int d = 0; d < 6; d++) pair_stress[d] = 0.5 * (stress[i][d] + stress[j][d]);
-    const double a = c.sigma_c / c.sigma_t;
-    const double equivalent = 0.5 * (1.0 + a) * MCA::von_mises_stress(pair_stress) +
-                              1.5 * (a - 1.0) * MCA::mean_stress(pair_stress);
-    if (equivalent < c.sigma_c) return;
+    if (!pair_stress_exceeded(c, pair_stress)) return;
     avec->entry(i, mi).state |= Entry::BREAKING;    // breaks at the next force evaluation
     if (mj >= 0) avec->entry(j, mj).state |= Entry::BREAKING;
   });

@@ -59,18 +59,18 @@ class PairMCA : public Pair {
 
   // coefficients of one type pair (index [i][j] below)
   // failure criteria of bonds (Coeffs::failure)
-  enum Failure { FAIL_STRAIN = 0, FAIL_BOND = 1, FAIL_STRESS = 2 };
+  enum Failure { FAIL_STRAIN = 0, FAIL_BOND = 1, FAIL_STRESS = 2, FAIL_MOHR = 3 };
   // all doubles: written to restart files and broadcast as NPARAM doubles
   struct Coeffs {
     double k = 0.0, eps_max = 0.0, chi = 0.0, eta = 0.0, g = 0.0, mu = 0.0, eta_n = 0.0;
-    double failure = FAIL_STRAIN;    // break strain|bond|stress
-    double sigma_t = 0.0;            // tensile strength (bond: of the bond; stress: of the pair)
-    double cohesion = 0.0;           // bond: shear strength at zero normal stress
-    double phi = 0.0;                // bond: friction angle of the bond's shear strength, degrees
-    double sigma_c = 0.0;            // stress: uniaxial compressive strength
-    double bend = 0.0;     // bond bending stiffness k_b = bend k R^2 / 4 (1: beam of radius R)
-    double twist = 0.0;    // bond twisting stiffness k_t = twist (2 g / r0) R^2 / 2
-    double mu_r = 0.0;     // rolling friction of contacts: |M_r| <= mu_r R* |F_n|
+    double failure = FAIL_STRAIN;    // break strain|bond|stress|mohr
+    double sigma_t = 0.0;     // tensile strength (bond: of the bond; stress, mohr: of the pair)
+    double cohesion = 0.0;    // bond: shear strength at zero normal stress; mohr: the pair's c
+    double phi = 0.0;         // bond, mohr: friction angle of the shear strength, degrees
+    double sigma_c = 0.0;     // stress: uniaxial compressive strength
+    double bend = 0.0;        // bond bending stiffness k_b = bend k R^2 / 4 (1: beam of radius R)
+    double twist = 0.0;       // bond twisting stiffness k_t = twist (2 g / r0) R^2 / 2
+    double mu_r = 0.0;        // rolling friction of contacts: |M_r| <= mu_r R* |F_n|
   };
   const Coeffs &coeffs(int itype, int jtype) const { return param[itype][jtype]; }
   double bond_cutoff() const { return max_bond_cut; }
@@ -132,8 +132,9 @@ class PairMCA : public Pair {
     for (int d = 0; d < 3; d++) to.rolling[d] = -from.rolling[d];
     to.twist = from.twist;
   }
+  static bool pair_stress_exceeded(const Coeffs &c, const double *pair_stress);
   void break_by_stress();
-  int fail_by_stress = 0;                  // 1 if any type pair uses break stress
+  int fail_by_stress = 0;                  // 1 if any type pair uses break stress|mohr
   int forward_stage = FORWARD_PRESSURE;    // what the forward communication carries
 
   bool track_contact(int i, int j, int &mi, int &mj, bool touching);

@@ -48,7 +48,7 @@ const Keyword keywords[] = {{"k", &PairMCA::Coeffs::k, true},
                             {"mu_r", &PairMCA::Coeffs::mu_r, false}};
 constexpr const char *KEYWORD_LIST =
     "k eps_max chi eta g mu eta_n break sigma_t c phi sigma_c bend twist mu_r";
-const char *failure_names[] = {"strain", "bond", "stress"};
+const char *failure_names[] = {"strain", "bond", "stress", "mohr"};
 
 const Keyword *find_keyword(const std::string &word)
 {
@@ -68,9 +68,10 @@ double keyword_value(const Keyword *kw, const std::vector<std::string> &words, s
                      const std::string &where, LAMMPS *lmp)
 {
   if (kw->member == &PairMCA::Coeffs::failure) {
-    for (int f = 0; f < 3; f++)
+    for (int f = 0; f < 4; f++)
       if (words[w + 1] == failure_names[f]) return f;
-    lmp->error->all(FLERR, "{}: break must be strain, bond or stress, got {}", where, words[w + 1]);
+    lmp->error->all(FLERR, "{}: break must be strain, bond, stress or mohr, got {}", where,
+                    words[w + 1]);
   }
   const double value = utils::numeric(FLERR, words[w + 1].c_str(), false, lmp);
   if (!std::isfinite(value))
@@ -122,12 +123,16 @@ void check_failure(const PairMCA::Coeffs &c, const std::string &where, LAMMPS *l
     if (c.sigma_c < c.sigma_t)
       lmp->error->all(FLERR, "{}: break stress needs sigma_c >= sigma_t, got {} < {}", where,
                       c.sigma_c, c.sigma_t);
-    refuse(c.cohesion, "c", "bond");
-    refuse(c.phi, "phi", "bond");
+    refuse(c.cohesion, "c", "bond or mohr");
+    refuse(c.phi, "phi", "bond or mohr");
+  } else if (f == PairMCA::FAIL_MOHR) {
+    require(c.sigma_t, "sigma_t");
+    require(c.cohesion, "c");
+    refuse(c.sigma_c, "sigma_c", "stress");
   } else {
-    refuse(c.sigma_t, "sigma_t", "bond or stress");
-    refuse(c.cohesion, "c", "bond");
-    refuse(c.phi, "phi", "bond");
+    refuse(c.sigma_t, "sigma_t", "bond, stress or mohr");
+    refuse(c.cohesion, "c", "bond or mohr");
+    refuse(c.phi, "phi", "bond or mohr");
     refuse(c.sigma_c, "sigma_c", "stress");
   }
 }
@@ -375,7 +380,8 @@ double PairMCA::init_one(int i, int j)
     param[i][j].mu_r = sqrt(a.mu_r * b.mu_r);
   }
   param[j][i] = param[i][j];
-  if (param[i][j].failure == FAIL_STRESS) fail_by_stress = stress_requested = 1;
+  if (param[i][j].failure == FAIL_STRESS || param[i][j].failure == FAIL_MOHR)
+    fail_by_stress = stress_requested = 1;
 
   const double contact = type_maxrad[i] + type_maxrad[j];
   const double bond = MAX(type_maxr0[i], type_maxr0[j]) * (1.0 + param[i][j].eps_max);
@@ -443,6 +449,8 @@ static void write_coeff_line(FILE *fp, int i, int j, bool ij, const PairMCA::Coe
     fprintf(fp, " break bond sigma_t %.17g c %.17g phi %.17g", c.sigma_t, c.cohesion, c.phi);
   if (c.failure == PairMCA::FAIL_STRESS)
     fprintf(fp, " break stress sigma_t %.17g sigma_c %.17g", c.sigma_t, c.sigma_c);
+  if (c.failure == PairMCA::FAIL_MOHR)
+    fprintf(fp, " break mohr sigma_t %.17g c %.17g phi %.17g", c.sigma_t, c.cohesion, c.phi);
   if (c.bend != 0.0 || c.twist != 0.0 || c.mu_r != 0.0)
     fprintf(fp, " bend %.17g twist %.17g mu_r %.17g", c.bend, c.twist, c.mu_r);
   fprintf(fp, "\n");

@@ -8,6 +8,7 @@
 
 #include "mca_force_terms.h"
 
+#include <Eigen/Eigenvalues>
 #include <gtest/gtest.h>
 
 #include <array>
@@ -261,4 +262,52 @@ TEST(MCAForceTerms, CoulombCap)
   const Vec3 kept = ft_small;
   EXPECT_FALSE(MCA::coulomb_cap(mu, fn, g, Vec3::Zero(), small_gamma, ft_small));
   EXPECT_EQ((ft_small - kept).norm(), 0.0);
+}
+
+/* ----------------------------------------------------------------------
+   principal stresses in closed form against Eigen's iterative symmetric eigensolver, on random
+   tensors and on degenerate ones (isotropic; two equal eigenvalues, where the Lode angle is at
+   the end of its range); the Mohr-Coulomb envelope's uniaxial strengths
+------------------------------------------------------------------------- */
+
+TEST(MCAForceTerms, PrincipalStressRange)
+{
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  auto check = [](const double *s) {
+    Eigen::Matrix3d m;
+    m << s[0], s[3], s[4], s[3], s[1], s[5], s[4], s[5], s[2];
+    const Eigen::Vector3d ev = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(m).eigenvalues();
+    double s_max, s_min;
+    MCA::principal_stress_range(s, s_max, s_min);
+    const double scale = ev.cwiseAbs().maxCoeff();
+    EXPECT_NEAR(s_max, ev[2], 1e-7 * scale);    // acos near its ends: ~sqrt(eps) relative
+    EXPECT_NEAR(s_min, ev[0], 1e-7 * scale);
+  };
+  for (int trial = 0; trial < 1000; trial++) {
+    double s[6];
+    for (double &v : s) v = u(rng);
+    check(s);
+  }
+  const double isotropic[6] = {-2, -2, -2, 0, 0, 0}, axial[6] = {3, 1, 1, 0, 0, 0},
+               rotated_axial[6] = {2, 2, 1, 1, 0, 0};
+  check(isotropic);
+  check(axial);
+  check(rotated_axial);
+}
+
+TEST(MCAForceTerms, MohrCoulombUniaxialStrengths)
+{
+  const double c = 10.0, phi = 30.0 * MCA::PI / 180.0, sigma_t = 4.0;
+  // uniaxial compression (principal stresses 0, 0, -q): q_u = 2 c cos(phi) / (1 - sin(phi))
+  const double q_u = 2.0 * c * std::cos(phi) / (1.0 - std::sin(phi));
+  EXPECT_FALSE(MCA::mohr_coulomb_exceeded(0.0, -q_u * (1.0 - 1e-12), sigma_t, c, phi));
+  EXPECT_TRUE(MCA::mohr_coulomb_exceeded(0.0, -q_u * (1.0 + 1e-12), sigma_t, c, phi));
+  // uniaxial tension: the cut-off
+  EXPECT_FALSE(MCA::mohr_coulomb_exceeded(sigma_t * (1.0 - 1e-12), 0.0, sigma_t, c, phi));
+  EXPECT_TRUE(MCA::mohr_coulomb_exceeded(sigma_t, 0.0, sigma_t, c, phi));
+  // triaxial compression at confinement p: sigma_1 = q_u + p (1 + sin phi)/(1 - sin phi)
+  const double p = 7.0, sigma_1 = q_u + p * (1.0 + std::sin(phi)) / (1.0 - std::sin(phi));
+  EXPECT_FALSE(MCA::mohr_coulomb_exceeded(-p, -sigma_1 * (1.0 - 1e-12), sigma_t, c, phi));
+  EXPECT_TRUE(MCA::mohr_coulomb_exceeded(-p, -sigma_1 * (1.0 + 1e-12), sigma_t, c, phi));
 }

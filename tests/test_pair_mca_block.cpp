@@ -384,11 +384,15 @@ class MCAPulledBar : public MCABlock {
 const char *STRAIN_BAR = "k 1000 eps_max 0.02 chi 50 g 100 eta 0.2 eta_n 0.5 mu 0.5";
 const char *STRENGTH_BAR = "k 1000 eps_max 0.3 chi 50 g 100 eta 0.2 eta_n 0.5 mu 0.5 "
                            "break bond sigma_t 15 c 20 phi 20 bend 1 twist 1 mu_r 0.1";
+// bonds that break by the Mohr-Coulomb envelope of the pair's stress (forward-communicated
+// automaton stresses)
+const char *MOHR_BAR = "k 1000 eps_max 0.3 chi 50 g 100 eta 0.2 eta_n 0.5 mu 0.5 "
+                       "break mohr sigma_t 8 c 10 phi 20";
 
 TEST_F(MCAPulledBar, SameResultOnAnyRankCount)
 {
-  for (const std::string material : {"strain", "strength"}) {
-    coeffs = material == "strain" ? STRAIN_BAR : STRENGTH_BAR;
+  for (const std::string material : {"strain", "strength", "mohr"}) {
+    coeffs = material == "strain" ? STRAIN_BAR : material == "mohr" ? MOHR_BAR : STRENGTH_BAR;
     command("clear");
     const auto state = run_bar("");
     const long long broken = broken_bonds();
@@ -411,7 +415,8 @@ TEST_F(MCAPulledBar, SameResultOnAnyRankCount)
     EXPECT_EQ(broken, broken_ref) << material;
     // rank counts sum the forces in other orders; the strength bar's fragments (rolling with
     // friction, bonds breaking at thresholds of moments) amplify that round-off faster than the
-    // strain bar's: measured 7-8e-10 on 2 and 4 ranks, against 1-2e-11 for the strain bar
+    // strain bar's: measured 7-8e-10 on 2 and 4 ranks (the Mohr-Coulomb bar 0.5-3e-10),
+    // against 1-2e-11 for the strain bar
     const double tolerance = material == "strain" ? 1e-10 : 1e-8;
     EXPECT_LT(max_relative_difference(state, state_ref), tolerance) << material;
     if (me == 0)
@@ -448,18 +453,21 @@ TEST_F(MCAPulledBar, NewtonOnAndOffIdentical)
 // split made by two run commands; without damping it must match the unsplit run.
 TEST_F(MCAPulledBar, RunSplitByRestartOrDataFileMatchesUnsplit)
 {
-  for (int variant : {0, 1, 2}) {
+  for (int variant : {0, 1, 2, 3}) {
     // 0: undamped, 1: damped (split by two runs), 2: undamped with the strength criterion,
-    // bending/twisting springs and rolling friction (their histories through the files)
+    // bending/twisting springs and rolling friction (their histories through the files),
+    // 3: undamped, bonds breaking by the Mohr-Coulomb envelope of the pair's stress
     const bool damped = variant == 1;
     // round-off of the different summation order after the files (re-neighboring) grows to
     // ~1e-11 over the run; the strength thresholds and the rolling-friction cap of variant 2
     // amplify it (measured 6e-10): 1e-8 (lost rotation histories give 3e-2 to 2e-1)
-    const double tolerance = variant == 2 ? 1e-8 : 1e-10;
+    const double tolerance = variant >= 2 ? 1e-8 : 1e-10;
     coeffs = variant == 1   ? "k 1000 eps_max 0.02 chi 50 g 100 eta 0.2 eta_n 0.5 mu 0.5"
              : variant == 0 ? "k 1000 eps_max 0.02 chi 50 g 100 mu 0.5"
-                            : "k 1000 eps_max 0.3 chi 50 g 100 mu 0.5 break bond sigma_t 15 c 20 "
-                              "phi 20 bend 1 twist 1 mu_r 0.1";
+             : variant == 2 ? "k 1000 eps_max 0.3 chi 50 g 100 mu 0.5 break bond sigma_t 15 c 20 "
+                              "phi 20 bend 1 twist 1 mu_r 0.1"
+                            : "k 1000 eps_max 0.3 chi 50 g 100 mu 0.5 break mohr sigma_t 8 c 10 "
+                              "phi 20";
     command("clear");
     setup_bar("");
     if (damped) {

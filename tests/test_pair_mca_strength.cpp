@@ -21,6 +21,8 @@
 #include "update.h"
 #include "variable.h"
 
+#include <Eigen/Eigenvalues>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -285,6 +287,67 @@ TEST_F(PairMCAStrength, StressCriterionBreaksAtTheDruckerPragerSurface)
   command("run 1 post no");
   EXPECT_EQ(bonded_entries(), 0);
 }
+
+/* ----------------------------------------------------------------------
+   break mohr: the same crystal pulled in small steps (the tension cut-off: the largest
+   principal stress reaches sigma_t, after ~7 steps) and squeezed (~70 steps) (the Mohr circle of
+the largest and smallest principal stresses touches tau = c - sigma_n tan(phi)); the principal
+stresses from Eigen's eigensolver, not from the style's closed form
+------------------------------------------------------------------------- */
+
+class PairMCAMohr : public PairMCAStrength, public ::testing::WithParamInterface<double> {};
+
+TEST_P(PairMCAMohr, BondsBreakAtTheMohrCoulombEnvelope)
+{
+  const double scale = GetParam();    // per step: > 1 pulls, < 1 squeezes
+  const double sigma_t = 1e-3, cohesion = 1.5e-3, phi = 10.0;
+  const double phi_rad = phi * MCA::PI / 180.0;
+  commands({"units lj", "atom_style mca maxbond 24", "boundary p p p", "comm_modify vel yes",
+            "lattice fcc 1.4142135623730951", "region box block 0 3 0 3 0 3", "create_box 1 box",
+            "create_atoms 1 box", "set atom * diameter 1.0 density 1.0", "pair_style mca",
+            "pair_coeff 1 1 k 100 eps_max 0.5 chi 20 break mohr sigma_t " + num(sigma_t) + " c " +
+                num(cohesion) + " phi " + num(phi),
+            "neighbor 0.3 bin", "mca_bonds create all all tol 0.01", "compute mca all mca/atom",
+            "thermo_style custom step pe", "timestep 1e-6", "fix nve all nve/sphere"});
+  auto *pair = dynamic_cast<PairMCA *>(lmp->force->pair);
+  const long long bonds = bonded_entries();
+  ASSERT_GT(bonds, 0);
+  bool crossed = false;
+  for (int step = 1; step <= 150 && !crossed; step++) {
+    command("change_box all x scale " + num(scale) + " remap");
+    command("run 0 post no");
+    // how far the most loaded automaton is past the envelope (all equal to round-off), as
+    // the larger of s_max / sigma_t and tau_max / (c cos(phi) - sin(phi) sigma_mean)
+    double local = -1e300, load = 0.0;
+    for (int i = 0; i < lmp->atom->nlocal; i++) {
+      const double *s = pair->stress[i];
+      Eigen::Matrix3d m;
+      m << s[0], s[3], s[4], s[3], s[1], s[5], s[4], s[5], s[2];
+      const Eigen::Vector3d ev = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(m).eigenvalues();
+      const double tension = ev[2] / sigma_t;
+      const double shear =
+          0.5 * (ev[2] - ev[0]) /
+          (cohesion * std::cos(phi_rad) - std::sin(phi_rad) * 0.5 * (ev[2] + ev[0]));
+      local = std::max(local, std::max(tension, shear));
+    }
+    MPI_Allreduce(&local, &load, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
+    long long flagged = 0;
+    for (int i = 0; i < lmp->atom->nlocal; i++)
+      for (int m = 0; m < avec()->nentries(i); m++) flagged += avec()->entries(i)[m].breaking();
+    flagged = MCATest::sum_all(flagged);
+    if (load < 1.0 - 1e-9) {
+      EXPECT_EQ(flagged, 0) << "step " << step << ": load " << load;
+    } else if (load >= 1.0 + 1e-9) {
+      EXPECT_EQ(flagged, bonds) << "step " << step << ": load " << load;
+      crossed = true;
+    }
+  }
+  ASSERT_TRUE(crossed) << "the strain never reached the envelope";
+  command("run 1 post no");
+  EXPECT_EQ(bonded_entries(), 0);
+}
+
+INSTANTIATE_TEST_SUITE_P(PullAndSqueeze, PairMCAMohr, ::testing::Values(1.000001, 0.999999));
 
 /* ----------------------------------------------------------------------
    undamped bonded block with bending and twisting springs, spinning: energy conserved to
