@@ -87,8 +87,8 @@ void MCABonds::command(int narg, char **arg)
   NeighList *list = build_full_list();
   if (mode == "create") {
     // under the strain criterion a bond made at (Ri + Rj)(1 + tol) must not be past its
-    // breaking strain already; bonds that break by their strength (break bond|stress) may reach
-    // farther than the contacts (an interaction range: more bonds per automaton)
+    // breaking strain already; bonds that break by their strength (break bond|stress|mohr) may
+    // reach farther than the contacts (an interaction range: more bonds per automaton)
     for (int it = 1; it <= atom->ntypes; it++)
       for (int jt = it; jt <= atom->ntypes; jt++)
         if (pair->coeffs(it, jt).failure == PairMCA::FAIL_STRAIN &&
