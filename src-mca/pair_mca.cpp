@@ -32,6 +32,7 @@
 #include <cmath>
 #include <cstring>
 #include <string>
+#include <vector>
 
 using namespace LAMMPS_NS;
 using MCA::Vec3;
@@ -54,9 +55,10 @@ inline void add_to(double *a, const Vec3 &b)
 
 PairMCA::PairMCA(LAMMPS *lmp)
     : Pair(lmp), strain_sum(nullptr), nbonded(nullptr), pressure(nullptr), stress(nullptr),
-      stress_requested(0), nbreaks(0), rebond(0), solid_fraction(DEFAULT_SOLID_FRACTION),
-      param(nullptr), given(nullptr), cut(nullptr), type_maxrad(nullptr), type_maxr0(nullptr),
-      max_bond_cut(0.0), nmax(0), maxpairs(0), pair_entry(nullptr)
+      cluster_stress(nullptr), stress_requested(0), nbreaks(0), rebond(0),
+      solid_fraction(DEFAULT_SOLID_FRACTION), param(nullptr), given(nullptr), cut(nullptr),
+      type_maxrad(nullptr), type_maxr0(nullptr), max_bond_cut(0.0), nmax(0), maxpairs(0),
+      pair_entry(nullptr)
 {
   single_enable = 1;
   restartinfo = 1;
@@ -75,6 +77,7 @@ PairMCA::~PairMCA()
   memory->destroy(nbonded);
   memory->destroy(pressure);
   memory->destroy(stress);
+  memory->destroy(cluster_stress);
   memory->destroy(pair_entry);
   if (allocated) {
     memory->destroy(setflag);
@@ -116,7 +119,8 @@ void PairMCA::allocate()
 void PairMCA::init_style()
 {
   stress_requested = 0;    // consumers of the automaton stresses set it in their init()
-  fail_by_stress = 0;      // init_one sets both for type pairs with break stress
+  fail_by_stress = 0;      // init_one sets both for type pairs with break stress|mohr
+  fail_by_mohr = 0;
   if (!dynamic_cast<AtomVecMCA *>(atom->avec))
     error->all(FLERR, "pair_style mca requires atom_style mca");
   if (comm->ghost_velocity == 0)
@@ -190,10 +194,12 @@ void PairMCA::grow_peratom()
   memory->destroy(nbonded);
   memory->destroy(pressure);
   memory->destroy(stress);
+  memory->destroy(cluster_stress);
   memory->create(strain_sum, nmax, "pair:mca_strain_sum");
   memory->create(nbonded, nmax, "pair:mca_nbonded");
   memory->create(pressure, nmax, "pair:mca_pressure");
   memory->create(stress, nmax, 6, "pair:mca_stress");
+  memory->create(cluster_stress, nmax, 6, "pair:mca_cluster_stress");
 }
 
 /* ----------------------------------------------------------------------
@@ -629,19 +635,52 @@ bool PairMCA::pair_stress_exceeded(const Coeffs &c, const double *pair_stress)
   return MCA::mohr_coulomb_exceeded(s_max, s_min, c.sigma_t, c.cohesion, c.phi * MCA::PI / 180.0);
 }
 
+// cluster_stress of the owned automata, then of the ghosts (forward comm); needs the ghosts'
+// stresses.  A pair with a ghost partner is listed on both ranks (newton-off pairing), so each
+// rank adds what its owned automata need.
+void PairMCA::average_over_clusters()
+{
+  const int nlocal = atom->nlocal;
+  const double *radius = atom->radius;
+  auto volume = [&](int i) { return radius[i] * radius[i] * radius[i]; };    // up to 4 pi / 3
+  std::vector<double> weight(nlocal);
+  for (int i = 0; i < nlocal; i++) {
+    weight[i] = volume(i);
+    for (int d = 0; d < 6; d++) cluster_stress[i][d] = weight[i] * stress[i][d];
+  }
+  for_each_neighbor_pair([&](int i, int j, int p) {
+    const int mi = pair_entry[2 * p];
+    if (mi < 0 || !avec->entry(i, mi).bonded()) return;
+    const double vi = volume(i), vj = volume(j);
+    for (int d = 0; d < 6; d++) cluster_stress[i][d] += vj * stress[j][d];
+    weight[i] += vj;
+    if (j >= nlocal) return;
+    for (int d = 0; d < 6; d++) cluster_stress[j][d] += vi * stress[i][d];
+    weight[j] += vi;
+  });
+  for (int i = 0; i < nlocal; i++)
+    for (int d = 0; d < 6; d++) cluster_stress[i][d] /= weight[i];
+  forward_stage = FORWARD_CLUSTER_STRESS;
+  MCACompat::forward_comm_pair(comm, this);
+  forward_stage = FORWARD_PRESSURE;
+}
+
 void PairMCA::break_by_stress()
 {
   forward_stage = FORWARD_STRESS;
   MCACompat::forward_comm_pair(comm, this);
   forward_stage = FORWARD_PRESSURE;
+  if (fail_by_mohr) average_over_clusters();
   const int *type = atom->type;
   for_each_neighbor_pair([&](int i, int j, int p) {
     const int mi = pair_entry[2 * p], mj = pair_entry[2 * p + 1];
     if (mi < 0 || !avec->entry(i, mi).bonded()) return;
     const Coeffs &c = param[type[i]][type[j]];
     if (c.failure != FAIL_STRESS && c.failure != FAIL_MOHR) return;
+    double **automaton_stress = c.failure == FAIL_MOHR ? cluster_stress : stress;
     double pair_stress[6];
-    for (int d = 0; d < 6; d++) pair_stress[d] = 0.5 * (stress[i][d] + stress[j][d]);
+    for (int d = 0; d < 6; d++)
+      pair_stress[d] = 0.5 * (automaton_stress[i][d] + automaton_stress[j][d]);
     if (!pair_stress_exceeded(c, pair_stress)) return;
     avec->entry(i, mi).state |= Entry::BREAKING;    // breaks at the next force evaluation
     if (mj >= 0) avec->entry(j, mj).state |= Entry::BREAKING;
@@ -672,13 +711,14 @@ double PairMCA::single(int i, int j, int itype, int jtype, double rsq, double /*
 
 /* ---------------------------------------------------------------------- */
 
-// the automata's pressures (every step) or stresses (break stress) to their ghost copies
+// the automata's pressures (every step) or stresses (break stress|mohr) to their ghost copies
 int PairMCA::pack_forward_comm(int n, int *sendlist, double *buf, int /*pbc_flag*/, int * /*pbc*/)
 {
-  if (forward_stage == FORWARD_STRESS) {
+  if (forward_stage != FORWARD_PRESSURE) {
+    double **tensor = forward_stage == FORWARD_STRESS ? stress : cluster_stress;
     int m = 0;
     for (int k = 0; k < n; k++)
-      for (int d = 0; d < 6; d++) buf[m++] = stress[sendlist[k]][d];
+      for (int d = 0; d < 6; d++) buf[m++] = tensor[sendlist[k]][d];
     return m;
   }
   for (int k = 0; k < n; k++) buf[k] = pressure[sendlist[k]];
@@ -687,10 +727,11 @@ int PairMCA::pack_forward_comm(int n, int *sendlist, double *buf, int /*pbc_flag
 
 void PairMCA::unpack_forward_comm(int n, int first, double *buf)
 {
-  if (forward_stage == FORWARD_STRESS) {
+  if (forward_stage != FORWARD_PRESSURE) {
+    double **tensor = forward_stage == FORWARD_STRESS ? stress : cluster_stress;
     int m = 0;
     for (int i = first; i < first + n; i++)
-      for (int d = 0; d < 6; d++) stress[i][d] = buf[m++];
+      for (int d = 0; d < 6; d++) tensor[i][d] = buf[m++];
     return;
   }
   for (int k = 0; k < n; k++) pressure[first + k] = buf[k];
@@ -715,6 +756,6 @@ void *PairMCA::extract(const char *name, int &dim)
 
 double PairMCA::memory_usage()
 {
-  return Pair::memory_usage() + double(nmax) * (8 * sizeof(double) + sizeof(int)) +
+  return Pair::memory_usage() + double(nmax) * (14 * sizeof(double) + sizeof(int)) +
          double(maxpairs) * sizeof(int);
 }

@@ -52,6 +52,10 @@ class PairMCA : public Pair {
   // F_ij) (tension positive; c_ij the contact point from i's centre, V_i its volume share):
   // xx yy zz xy xz yz, computed by the force evaluations while stress_requested is set
   double **stress;
+  // break mohr: each owned automaton's stress averaged with its bonded partners', weighted by
+  // their volumes, sum_k V_k sigma_k / sum_k V_k over k = i and its partners (ghosts: forward
+  // communicated); the pair's stress is the mean of the two automata's averages
+  double **cluster_stress;
   int stress_requested;    // set by the consumers (compute mca/atom) in their init()
   bigint nbreaks;          // bonds broken here since the style was defined (sum over ranks: all)
 
@@ -90,7 +94,7 @@ class PairMCA : public Pair {
 
   using Entry = MCA::BondEntry;
   using Vec3 = MCA::Vec3;
-  enum { FORWARD_PRESSURE, FORWARD_STRESS };
+  enum { FORWARD_PRESSURE, FORWARD_STRESS, FORWARD_CLUSTER_STRESS };
   class AtomVecMCA *avec = nullptr;    // the atom style, set at every compute()
 
   // what pass 2 knows of a pair: n from i to j, r, R_i + R_j, dv = v_j - v_i, the tangential
@@ -133,8 +137,10 @@ class PairMCA : public Pair {
     to.twist = from.twist;
   }
   static bool pair_stress_exceeded(const Coeffs &c, const double *pair_stress);
+  void average_over_clusters();
   void break_by_stress();
   int fail_by_stress = 0;                  // 1 if any type pair uses break stress|mohr
+  int fail_by_mohr = 0;                    // 1 if any type pair uses break mohr
   int forward_stage = FORWARD_PRESSURE;    // what the forward communication carries
 
   bool track_contact(int i, int j, int &mi, int &mj, bool touching);

@@ -382,6 +382,7 @@ double PairMCA::init_one(int i, int j)
   param[j][i] = param[i][j];
   if (param[i][j].failure == FAIL_STRESS || param[i][j].failure == FAIL_MOHR)
     fail_by_stress = stress_requested = 1;
+  if (param[i][j].failure == FAIL_MOHR) fail_by_mohr = 1;
 
   const double contact = type_maxrad[i] + type_maxrad[j];
   const double bond = MAX(type_maxr0[i], type_maxr0[j]) * (1.0 + param[i][j].eps_max);

@@ -350,6 +350,57 @@ TEST_P(PairMCAMohr, BondsBreakAtTheMohrCoulombEnvelope)
 INSTANTIATE_TEST_SUITE_P(PullAndSqueeze, PairMCAMohr, ::testing::Values(1.000001, 0.999999));
 
 /* ----------------------------------------------------------------------
+   break mohr judges a pair by its automata's cluster stresses: each automaton's stress
+   averaged with its bonded partners', weighted by their volumes R^3.  A disordered block
+   (polydisperse, displaced fcc sites), bonded, then displaced at random (the automata's
+   stresses differ) on any rank count:
+   cluster_stress of every owned automaton against that average recomputed here from the
+   automata's stresses and bond lists (ghost partners' stresses are forward-communicated)
+------------------------------------------------------------------------- */
+
+TEST_F(PairMCAStrength, MohrClusterStressIsTheVolumeWeightedMeanOverBondedPartners)
+{
+  commands({"units lj", "atom_style mca maxbond 24", "boundary s s s", "comm_modify vel yes",
+            "atom_modify map array", "lattice fcc 1.4142135623730951",
+            "region box block 0 4 0 4 0 4", "create_box 1 box", "create_atoms 1 box",
+            "variable dia atom 0.9+0.2*random(0,1,4711)", "set atom * diameter v_dia",
+            "set atom * density 1.0", "displace_atoms all random 0.03 0.03 0.03 99 units box",
+            "pair_style mca",
+            "pair_coeff 1 1 k 100 eps_max 0.5 chi 20 break mohr sigma_t 1e9 c 1e9 phi 10",
+            "neighbor 0.3 bin", "mca_bonds create all all tol 0.15",
+            "displace_atoms all random 0.01 0.01 0.01 7 units box", "run 0 post no"});
+  auto *pair = dynamic_cast<PairMCA *>(lmp->force->pair);
+  auto *atom = lmp->atom;
+  ASSERT_GT(bonded_entries(), 4 * atom->natoms);
+  double largest_deviation = 0.0, worst = 0.0;
+  for (int i = 0; i < atom->nlocal; i++) {
+    auto volume = [&](int k) { return std::pow(atom->radius[k], 3); };
+    double sum[6], weight = volume(i);
+    for (int d = 0; d < 6; d++) sum[d] = weight * pair->stress[i][d];
+    for (int m = 0; m < avec()->nentries(i); m++) {
+      const auto &e = avec()->entries(i)[m];
+      if (!e.bonded()) continue;
+      const int j = atom->map(e.partner);
+      ASSERT_GE(j, 0) << "partner " << e.partner << " of atom " << atom->tag[i];
+      for (int d = 0; d < 6; d++) sum[d] += volume(j) * pair->stress[j][d];
+      weight += volume(j);
+    }
+    for (int d = 0; d < 6; d++) {
+      const double scale = std::fabs(pair->stress[i][0]) + std::fabs(pair->stress[i][1]) +
+                           std::fabs(pair->stress[i][2]);
+      worst = std::max(worst, std::fabs(pair->cluster_stress[i][d] - sum[d] / weight) / scale);
+      largest_deviation =
+          std::max(largest_deviation, std::fabs(pair->stress[i][d] - sum[d] / weight) / scale);
+    }
+  }
+  EXPECT_LT(worst, 1e-12);
+  // the average differs from the automata's own stresses (else the test proves nothing)
+  double any = 0.0;
+  MPI_Allreduce(&largest_deviation, &any, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
+  EXPECT_GT(any, 0.1);
+}
+
+/* ----------------------------------------------------------------------
    undamped bonded block with bending and twisting springs, spinning: energy conserved to
    second order in dt (the fluctuation shrinks ~4x when dt halves), angular momentum
    (orbital + spin) to round-off (the couples are equal and opposite)
