@@ -1,0 +1,126 @@
+#!/usr/bin/env python3
+"""Drained triaxial tests of examples/triaxial: triaxial_*.dat -> triaxial.png, triaxial_fit.txt.
+
+For each material the peak deviator stress q_f of each test (the largest q of the run) and
+its confining pressure sigma_3 give the major principal stress at failure sigma_1 = sigma_3 +
+q_f; a least-squares line sigma_1 = q_u + K_p sigma_3 through them is the Mohr-Coulomb
+envelope: sin(phi) = (K_p - 1)/(K_p + 1), c = q_u (1 - sin(phi)) / (2 cos(phi)).  Plots the
+stress-strain and volumetric-strain curves and the Mohr circles at failure with the envelope.
+"""
+import argparse
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+parser = argparse.ArgumentParser()
+parser.add_argument("--clay", nargs="*", default=[], help="data files of the clay tests")
+parser.add_argument("--sand", nargs="*", default=[], help="data files of the sand tests")
+parser.add_argument("--clay-tension", help="data file of a clay test in uniaxial tension "
+                    "(sigma_3 = 0, negative strain rate): its tensile strength and q_u/sigma_t")
+parser.add_argument("--check-clay", nargs=4, type=float, metavar=("C", "PHI", "TOL_C", "TOL_PHI"),
+                    help="exit 1 unless the clay's c [Pa] is within relative TOL_C of C and its "
+                    "phi [deg] within TOL_PHI of PHI")
+parser.add_argument("--check-clay-ratio", type=float, metavar="RATIO",
+                    help="exit 1 unless the clay's q_u (the test at sigma_3 = 0) is at least "
+                    "RATIO times its tensile strength (--clay-tension)")
+parser.add_argument("--check-sand", nargs=3, type=float, metavar=("PHI_LO", "PHI_HI", "C_MAX"),
+                    help="exit 1 unless the sand's phi is within [PHI_LO, PHI_HI] deg and its "
+                    "c below C_MAX [Pa]")
+args = parser.parse_args()
+
+
+def analyse(paths):
+    tests = []
+    for path in paths:
+        data = np.loadtxt(path)
+        peak = int(np.argmax(data[:, 1]))
+        tests.append(dict(path=path, eps_a=data[:, 0], q=data[:, 1], eps_v=data[:, 2],
+                          sigma3=data[peak, 3], q_f=data[peak, 1], eps_f=data[peak, 0],
+                          bonded_f=data[peak, 4]))
+    sigma3 = np.array([t["sigma3"] for t in tests])
+    sigma1 = sigma3 + np.array([t["q_f"] for t in tests])
+    if len(set(sigma3)) < 2:    # one confining pressure: no envelope
+        return dict(tests=tests, phi=None, c=None, q_u=None, kp=None)
+    kp, q_u = np.polyfit(sigma3, sigma1, 1)
+    sin_phi = (kp - 1.0) / (kp + 1.0)
+    phi = np.degrees(np.arcsin(sin_phi))
+    c = q_u * (1.0 - sin_phi) / (2.0 * np.cos(np.radians(phi)))
+    return dict(tests=tests, phi=phi, c=c, q_u=q_u, kp=kp)
+
+
+materials = {name: analyse(paths) for name, paths in (("clay", args.clay), ("sand", args.sand))
+             if paths}
+lines = []
+for name, m in materials.items():
+    for t in m["tests"]:
+        lines.append(f"{name}: sigma_3 = {t['sigma3'] / 1e3:7.2f} kPa  q_f = {t['q_f'] / 1e3:7.2f} "
+                     f"kPa at axial strain {100 * t['eps_f']:.2f} %, bonded fraction "
+                     f"{t['bonded_f']:.3f}  ({t['path']})")
+    if m["phi"] is not None:
+        lines.append(f"{name}: Mohr-Coulomb fit c = {m['c'] / 1e3:.2f} kPa, phi = "
+                     f"{m['phi']:.1f} deg (sigma_1 = {m['q_u'] / 1e3:.2f} kPa + {m['kp']:.3f} "
+                     "sigma_3)")
+tensile_strength = None
+if args.clay_tension:
+    tension = np.loadtxt(args.clay_tension)
+    tensile_strength = -tension[:, 1].min()
+    unconfined = [t["q_f"] for t in materials.get("clay", {"tests": []})["tests"]
+                  if t["sigma3"] == 0.0]
+    ratio = f", q_u/sigma_t = {unconfined[0] / tensile_strength:.2f}" if unconfined else ""
+    lines.append(f"clay: tensile strength {tensile_strength / 1e3:.2f} kPa at strain "
+                 f"{-100 * tension[np.argmin(tension[:, 1]), 0]:.3f} %{ratio}")
+print("\n".join(lines))
+with open("triaxial_fit.txt", "w") as out:
+    out.write("\n".join(lines) + "\n")
+
+fig, axes = plt.subplots(len(materials), 3, figsize=(14, 4.2 * len(materials)), squeeze=False)
+for row, (name, m) in zip(axes, materials.items()):
+    smax = 0.0
+    for t in m["tests"]:
+        label = f"$\\sigma_3$ = {t['sigma3'] / 1e3:g} kPa"
+        row[0].plot(100 * t["eps_a"], t["q"] / 1e3, label=label)
+        # (an unconfined specimen falls apart after its peak: its lateral gauges then diverge)
+        row[1].plot(100 * t["eps_a"], np.clip(100 * t["eps_v"], -10.0, 10.0), label=label)
+        centre, radius = t["sigma3"] + 0.5 * t["q_f"], 0.5 * t["q_f"]
+        angle = np.linspace(0.0, np.pi, 200)
+        row[2].plot((centre + radius * np.cos(angle)) / 1e3, radius * np.sin(angle) / 1e3)
+        smax = max(smax, centre + radius)
+    if m["phi"] is not None:
+        sigma_n = np.linspace(0.0, smax, 50)
+        row[2].plot(sigma_n / 1e3, (m["c"] + sigma_n * np.tan(np.radians(m["phi"]))) / 1e3,
+                    "k--", label=f"c = {m['c'] / 1e3:.1f} kPa, $\\phi$ = {m['phi']:.1f}$^\\circ$")
+        row[2].legend(loc="upper left")
+    row[0].set(xlabel="axial strain [%]", ylabel="deviator stress q [kPa]", title=name)
+    row[1].set(xlabel="axial strain [%]",
+               ylabel="volumetric strain [%] (compression > 0; clipped at 10 %)")
+    row[2].set(xlabel="normal stress [kPa]", ylabel="shear stress [kPa]", aspect="equal",
+               title="Mohr circles at the peak")
+    row[0].legend()
+fig.tight_layout()
+fig.savefig("triaxial.png", dpi=100)
+
+failed = []
+if args.check_clay and "clay" in materials:
+    c, phi, tol_c, tol_phi = args.check_clay
+    m = materials["clay"]
+    if m["phi"] is None or abs(m["c"] - c) > tol_c * c or abs(m["phi"] - phi) > tol_phi:
+        failed.append(f"clay c {m['c']:.0f} Pa, phi {m['phi']:.1f} deg: expected {c:.0f} Pa "
+                      f"(+-{100 * tol_c:g} %), {phi:g} deg (+-{tol_phi:g})")
+if args.check_clay_ratio and "clay" in materials:
+    unconfined = [t["q_f"] for t in materials["clay"]["tests"] if t["sigma3"] == 0.0]
+    if not unconfined or tensile_strength is None or \
+            unconfined[0] < args.check_clay_ratio * tensile_strength:
+        failed.append(f"clay q_u {unconfined} Pa, sigma_t {tensile_strength} Pa: expected "
+                      f"q_u >= {args.check_clay_ratio:g} sigma_t")
+if args.check_sand and "sand" in materials:
+    lo, hi, c_max = args.check_sand
+    m = materials["sand"]
+    if m["phi"] is None or not lo <= m["phi"] <= hi or m["c"] > c_max:
+        failed.append(f"sand phi {m['phi']:.1f} deg, c {m['c']:.0f} Pa: expected phi in "
+                      f"[{lo:g}, {hi:g}], c <= {c_max:g} Pa")
+for message in failed:
+    print("CHECK FAILED:", message)
+raise SystemExit(1 if failed else 0)
