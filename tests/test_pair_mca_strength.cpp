@@ -290,9 +290,9 @@ TEST_F(PairMCAStrength, StressCriterionBreaksAtTheDruckerPragerSurface)
 
 /* ----------------------------------------------------------------------
    break mohr: the same crystal pulled in small steps (the tension cut-off: the largest
-   principal stress reaches sigma_t, after ~7 steps) and squeezed (~70 steps) (the Mohr circle of
-the largest and smallest principal stresses touches tau = c - sigma_n tan(phi)); the principal
-stresses from Eigen's eigensolver, not from the style's closed form
+   principal stress reaches sigma_t) and squeezed (the Mohr circle of the largest and smallest
+   principal stresses touches tau = c - sigma_n tan(phi)), each over several steps below the
+   envelope first; the principal stresses from Eigen's eigensolver, not the style's closed form
 ------------------------------------------------------------------------- */
 
 class PairMCAMohr : public PairMCAStrength, public ::testing::WithParamInterface<double> {};
@@ -339,6 +339,7 @@ TEST_P(PairMCAMohr, BondsBreakAtTheMohrCoulombEnvelope)
       EXPECT_EQ(flagged, 0) << "step " << step << ": load " << load;
     } else if (load >= 1.0 + 1e-9) {
       EXPECT_EQ(flagged, bonds) << "step " << step << ": load " << load;
+      EXPECT_GT(step, 3) << "the envelope must be reached after steps below it";
       crossed = true;
     }
   }
