@@ -5,7 +5,7 @@
 #                                      # (about 12 minutes from a fresh 2-core machine)
 #   scripts/run-tests.sh --full        # also the long validations: the examples against their
 #                                      # references, the calibration tool, the settling bed
-#                                      # against LIGGGHTS (16 minutes of tests in all on a
+#                                      # against LIGGGHTS (20 minutes of tests in all on a
 #                                      # 2-core AMD EPYC VM, 2-3 x that on slower VMs)
 #   scripts/run-tests.sh --sanitize    # AddressSanitizer + UndefinedBehaviorSanitizer build
 #   scripts/run-tests.sh --lammps2025  # against LAMMPS 4 Feb 2025 (Debian 13's source, built
