@@ -7,10 +7,11 @@
 #                                      # references, the calibration tool, the settling bed
 #                                      # against LIGGGHTS (20 minutes of tests in all on a
 #                                      # 2-core AMD EPYC VM, 2-3 x that on slower VMs)
+#   scripts/run-tests.sh --long        # the long validations only (after a default run)
 #   scripts/run-tests.sh --sanitize    # AddressSanitizer + UndefinedBehaviorSanitizer build
 #   scripts/run-tests.sh --lammps2025  # against LAMMPS 4 Feb 2025 (Debian 13's source, built
 #                                      # once and cached: about 5 minutes on 2 cores)
-# --full combines with either build.  The plugin tests need a LAMMPS with PKG_PLUGIN; it is
+# --full and --long combine with either build.  The plugin tests need a LAMMPS with PKG_PLUGIN; it is
 # built once from the same Debian source and cached (about 3 minutes on 2 cores the first time;
 # MCA_SKIP_PLUGIN_HOST=1 skips).
 set -euo pipefail
@@ -19,8 +20,9 @@ tier=(-LE full); build_opts=()
 for arg in "$@"; do
   case "$arg" in
     --full) tier=() ;;
+    --long) tier=(-L full) ;;
     --sanitize | --lammps2025) build_opts=("$arg") ;;
-    *) echo "run-tests.sh: unknown option '$arg' (allowed: --full --sanitize --lammps2025)" >&2
+    *) echo "run-tests.sh: unknown option '$arg' (allowed: --full --long --sanitize --lammps2025)" >&2
        exit 2 ;;
   esac
 done
