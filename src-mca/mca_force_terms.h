@@ -135,18 +135,21 @@ inline double rolling_stiffness(double mu_r, double k, double reff)
   return 2.25 * k * mu_r * mu_r * reff * reff;
 }
 
-// mean stress and von Mises stress sqrt(3 J2) of a symmetric tensor (xx yy zz xy xz yz)
+// mean stress, second invariant J2 of the deviator and von Mises stress sqrt(3 J2) of a
+// symmetric tensor (xx yy zz xy xz yz)
 inline double mean_stress(const double *s)
 {
   return (s[0] + s[1] + s[2]) / 3.0;
 }
-inline double von_mises_stress(const double *s)
+inline double deviator_J2(const double *s)
 {
   const double m = mean_stress(s);
   const double dxx = s[0] - m, dyy = s[1] - m, dzz = s[2] - m;
-  const double J2 =
-      0.5 * (dxx * dxx + dyy * dyy + dzz * dzz) + s[3] * s[3] + s[4] * s[4] + s[5] * s[5];
-  return std::sqrt(3.0 * J2);
+  return 0.5 * (dxx * dxx + dyy * dyy + dzz * dzz) + s[3] * s[3] + s[4] * s[4] + s[5] * s[5];
+}
+inline double von_mises_stress(const double *s)
+{
+  return std::sqrt(3.0 * deviator_J2(s));
 }
 
 // largest and smallest principal stresses of a symmetric tensor (xx yy zz xy xz yz): the
@@ -154,10 +157,8 @@ inline double von_mises_stress(const double *s)
 // cubic in terms of the deviator's invariants J2 and J3)
 inline void principal_stress_range(const double *s, double &s_max, double &s_min)
 {
-  const double m = mean_stress(s);
+  const double m = mean_stress(s), J2 = deviator_J2(s);
   const double dxx = s[0] - m, dyy = s[1] - m, dzz = s[2] - m;
-  const double J2 =
-      0.5 * (dxx * dxx + dyy * dyy + dzz * dzz) + s[3] * s[3] + s[4] * s[4] + s[5] * s[5];
   if (J2 <= 0.0) {
     s_max = s_min = m;
     return;
@@ -181,6 +182,17 @@ inline bool mohr_coulomb_exceeded(double s_max, double s_min, double sigma_t, do
   if (s_max >= sigma_t) return true;
   return 0.5 * (s_max - s_min) >=
          cohesion * std::cos(phi_radians) - std::sin(phi_radians) * 0.5 * (s_max + s_min);
+}
+
+// true when no principal stresses with this mean stress and deviator invariant J2 can meet
+// the Mohr-Coulomb envelope with cut-off: for any Lode angle s_max <= m + 2 sqrt(J2/3),
+// (s_max - s_min)/2 <= sqrt(J2) and (s_max + s_min)/2 <= m + sqrt(J2/3)/2 (a cheap test before
+// the principal stresses)
+inline bool mohr_coulomb_surely_safe(double mean, double J2, double sigma_t, double cohesion,
+                                     double cos_phi, double sin_phi)
+{
+  const double root = std::sqrt(J2), third = std::sqrt(J2 / 3.0);
+  return mean + 2.0 * third < sigma_t && root < cohesion * cos_phi - sin_phi * (mean + 0.5 * third);
 }
 
 // torque on the automaton with lever arm q from tangential force f_t on i: q n x f_t

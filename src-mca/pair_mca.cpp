@@ -622,7 +622,8 @@ bool PairMCA::bond_strength_exceeded(const Coeffs &c, double sigma, double tau)
    the envelope tau = c - sigma_n tan(phi) (MCA::mohr_coulomb_exceeded).
 ------------------------------------------------------------------------- */
 
-bool PairMCA::pair_stress_exceeded(const Coeffs &c, const double *pair_stress)
+bool PairMCA::pair_stress_exceeded(const Coeffs &c, const double *pair_stress, double cos_phi,
+                                   double sin_phi)
 {
   if (c.failure == FAIL_STRESS) {
     const double a = c.sigma_c / c.sigma_t;
@@ -630,6 +631,10 @@ bool PairMCA::pair_stress_exceeded(const Coeffs &c, const double *pair_stress)
                               1.5 * (a - 1.0) * MCA::mean_stress(pair_stress);
     return equivalent >= c.sigma_c;
   }
+  // most pairs are far from the envelope: bounds from the invariants before the eigenvalues
+  if (MCA::mohr_coulomb_surely_safe(MCA::mean_stress(pair_stress), MCA::deviator_J2(pair_stress),
+                                    c.sigma_t, c.cohesion, cos_phi, sin_phi))
+    return false;
   double s_max, s_min;
   MCA::principal_stress_range(pair_stress, s_max, s_min);
   return MCA::mohr_coulomb_exceeded(s_max, s_min, c.sigma_t, c.cohesion, c.phi * MCA::PI / 180.0);
@@ -671,7 +676,13 @@ void PairMCA::break_by_stress()
   MCACompat::forward_comm_pair(comm, this);
   forward_stage = FORWARD_PRESSURE;
   if (fail_by_mohr) average_over_clusters();
-  const int *type = atom->type;
+  const int *type = atom->type, ntypes = atom->ntypes;
+  std::vector<double> cos_phi((ntypes + 1) * (ntypes + 1)), sin_phi(cos_phi.size());
+  for (int it = 1; it <= ntypes; it++)
+    for (int jt = 1; jt <= ntypes; jt++) {
+      cos_phi[it * (ntypes + 1) + jt] = cos(param[it][jt].phi * MCA::PI / 180.0);
+      sin_phi[it * (ntypes + 1) + jt] = sin(param[it][jt].phi * MCA::PI / 180.0);
+    }
   for_each_neighbor_pair([&](int i, int j, int p) {
     const int mi = pair_entry[2 * p], mj = pair_entry[2 * p + 1];
     if (mi < 0 || !avec->entry(i, mi).bonded()) return;
@@ -681,7 +692,8 @@ void PairMCA::break_by_stress()
     double pair_stress[6];
     for (int d = 0; d < 6; d++)
       pair_stress[d] = 0.5 * (automaton_stress[i][d] + automaton_stress[j][d]);
-    if (!pair_stress_exceeded(c, pair_stress)) return;
+    const int ij = type[i] * (ntypes + 1) + type[j];
+    if (!pair_stress_exceeded(c, pair_stress, cos_phi[ij], sin_phi[ij])) return;
     avec->entry(i, mi).state |= Entry::BREAKING;    // breaks at the next force evaluation
     if (mj >= 0) avec->entry(j, mj).state |= Entry::BREAKING;
   });

@@ -136,7 +136,8 @@ class PairMCA : public Pair {
     for (int d = 0; d < 3; d++) to.rolling[d] = -from.rolling[d];
     to.twist = from.twist;
   }
-  static bool pair_stress_exceeded(const Coeffs &c, const double *pair_stress);
+  static bool pair_stress_exceeded(const Coeffs &c, const double *pair_stress, double cos_phi,
+                                   double sin_phi);
   void average_over_clusters();
   void break_by_stress();
   int fail_by_stress = 0;                  // 1 if any type pair uses break stress|mohr

@@ -311,3 +311,27 @@ TEST(MCAForceTerms, MohrCoulombUniaxialStrengths)
   EXPECT_FALSE(MCA::mohr_coulomb_exceeded(-p, -sigma_1 * (1.0 - 1e-12), sigma_t, c, phi));
   EXPECT_TRUE(MCA::mohr_coulomb_exceeded(-p, -sigma_1 * (1.0 + 1e-12), sigma_t, c, phi));
 }
+
+// the invariant bounds never call a stress state safe that meets the envelope, and call most
+// many states inside it safe (else they would save nothing)
+TEST(MCAForceTerms, MohrCoulombSafeBoundIsConservative)
+{
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const double sigma_t = 0.4, c = 1.0, phi = 25.0 * MCA::PI / 180.0;
+  int safe = 0, inside = 0;
+  for (int trial = 0; trial < 20000; trial++) {
+    double s[6];
+    for (double &v : s) v = 0.5 * u(rng);
+    double s_max, s_min;
+    MCA::principal_stress_range(s, s_max, s_min);
+    const bool exceeded = MCA::mohr_coulomb_exceeded(s_max, s_min, sigma_t, c, phi);
+    const bool surely_safe = MCA::mohr_coulomb_surely_safe(
+        MCA::mean_stress(s), MCA::deviator_J2(s), sigma_t, c, std::cos(phi), std::sin(phi));
+    ASSERT_FALSE(surely_safe && exceeded) << "trial " << trial;
+    safe += surely_safe;
+    inside += !exceeded;
+  }
+  EXPECT_GT(inside, 1000);
+  EXPECT_GT(safe, inside / 4);
+}
