@@ -175,13 +175,12 @@ inline void principal_stress_range(const double *s, double &s_max, double &s_min
 // Mohr-Coulomb envelope with a tension cut-off, principal stresses s_max >= s_min (tension
 // positive): failure when s_max >= sigma_t, or when the largest shear stress (s_max - s_min)/2
 // reaches c cos(phi) - sin(phi) (s_max + s_min)/2 (uniaxial compressive strength
-// 2 c cos(phi) / (1 - sin(phi)))
+// 2 c cos(phi) / (1 - sin(phi))); cos(phi) and sin(phi) given
 inline bool mohr_coulomb_exceeded(double s_max, double s_min, double sigma_t, double cohesion,
-                                  double phi_radians)
+                                  double cos_phi, double sin_phi)
 {
   if (s_max >= sigma_t) return true;
-  return 0.5 * (s_max - s_min) >=
-         cohesion * std::cos(phi_radians) - std::sin(phi_radians) * 0.5 * (s_max + s_min);
+  return 0.5 * (s_max - s_min) >= cohesion * cos_phi - sin_phi * 0.5 * (s_max + s_min);
 }
 
 // true when no principal stresses with this mean stress and deviator invariant J2 can meet

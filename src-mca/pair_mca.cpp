@@ -637,7 +637,7 @@ bool PairMCA::pair_stress_exceeded(const Coeffs &c, const double *pair_stress, d
     return false;
   double s_max, s_min;
   MCA::principal_stress_range(pair_stress, s_max, s_min);
-  return MCA::mohr_coulomb_exceeded(s_max, s_min, c.sigma_t, c.cohesion, c.phi * MCA::PI / 180.0);
+  return MCA::mohr_coulomb_exceeded(s_max, s_min, c.sigma_t, c.cohesion, cos_phi, sin_phi);
 }
 
 // cluster_stress of the owned automata, then of the ghosts (forward comm); needs the ghosts'

@@ -301,15 +301,20 @@ TEST(MCAForceTerms, MohrCoulombUniaxialStrengths)
   const double c = 10.0, phi = 30.0 * MCA::PI / 180.0, sigma_t = 4.0;
   // uniaxial compression (principal stresses 0, 0, -q): q_u = 2 c cos(phi) / (1 - sin(phi))
   const double q_u = 2.0 * c * std::cos(phi) / (1.0 - std::sin(phi));
-  EXPECT_FALSE(MCA::mohr_coulomb_exceeded(0.0, -q_u * (1.0 - 1e-12), sigma_t, c, phi));
-  EXPECT_TRUE(MCA::mohr_coulomb_exceeded(0.0, -q_u * (1.0 + 1e-12), sigma_t, c, phi));
+  EXPECT_FALSE(MCA::mohr_coulomb_exceeded(0.0, -q_u * (1.0 - 1e-12), sigma_t, c, std::cos(phi),
+                                          std::sin(phi)));
+  EXPECT_TRUE(MCA::mohr_coulomb_exceeded(0.0, -q_u * (1.0 + 1e-12), sigma_t, c, std::cos(phi),
+                                         std::sin(phi)));
   // uniaxial tension: the cut-off
-  EXPECT_FALSE(MCA::mohr_coulomb_exceeded(sigma_t * (1.0 - 1e-12), 0.0, sigma_t, c, phi));
-  EXPECT_TRUE(MCA::mohr_coulomb_exceeded(sigma_t, 0.0, sigma_t, c, phi));
+  EXPECT_FALSE(MCA::mohr_coulomb_exceeded(sigma_t * (1.0 - 1e-12), 0.0, sigma_t, c, std::cos(phi),
+                                          std::sin(phi)));
+  EXPECT_TRUE(MCA::mohr_coulomb_exceeded(sigma_t, 0.0, sigma_t, c, std::cos(phi), std::sin(phi)));
   // triaxial compression at confinement p: sigma_1 = q_u + p (1 + sin phi)/(1 - sin phi)
   const double p = 7.0, sigma_1 = q_u + p * (1.0 + std::sin(phi)) / (1.0 - std::sin(phi));
-  EXPECT_FALSE(MCA::mohr_coulomb_exceeded(-p, -sigma_1 * (1.0 - 1e-12), sigma_t, c, phi));
-  EXPECT_TRUE(MCA::mohr_coulomb_exceeded(-p, -sigma_1 * (1.0 + 1e-12), sigma_t, c, phi));
+  EXPECT_FALSE(MCA::mohr_coulomb_exceeded(-p, -sigma_1 * (1.0 - 1e-12), sigma_t, c, std::cos(phi),
+                                          std::sin(phi)));
+  EXPECT_TRUE(MCA::mohr_coulomb_exceeded(-p, -sigma_1 * (1.0 + 1e-12), sigma_t, c, std::cos(phi),
+                                         std::sin(phi)));
 }
 
 // the invariant bounds never call a stress state safe that meets the envelope, and call most
@@ -325,7 +330,8 @@ TEST(MCAForceTerms, MohrCoulombSafeBoundIsConservative)
     for (double &v : s) v = 0.5 * u(rng);
     double s_max, s_min;
     MCA::principal_stress_range(s, s_max, s_min);
-    const bool exceeded = MCA::mohr_coulomb_exceeded(s_max, s_min, sigma_t, c, phi);
+    const bool exceeded =
+        MCA::mohr_coulomb_exceeded(s_max, s_min, sigma_t, c, std::cos(phi), std::sin(phi));
     const bool surely_safe = MCA::mohr_coulomb_surely_safe(
         MCA::mean_stress(s), MCA::deviator_J2(s), sigma_t, c, std::cos(phi), std::sin(phi));
     ASSERT_FALSE(surely_safe && exceeded) << "trial " << trial;
