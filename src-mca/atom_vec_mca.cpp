@@ -14,9 +14,11 @@
 #include "domain.h"
 #include "error.h"
 #include "fix_mca_bonds.h"
+#include "force.h"
 #include "modify.h"
 #include "mca_compat.h"
 #include "memory.h"
+#include "pair_mca.h"
 #include "utils.h"
 
 #include <cstring>
@@ -31,7 +33,8 @@ using namespace LAMMPS_NS;
 
 AtomVecMCA::AtomVecMCA(LAMMPS *lmp)
     : MCA_ATOMVEC_VIRTUAL_BASE(lmp) AtomVecSphere(lmp), nbond(nullptr), nword(nullptr),
-      entry_words(nullptr), bond_capacity(DEFAULT_MAXBOND), word_capacity(WORDS * DEFAULT_MAXBOND)
+      entry_words(nullptr), bond_capacity(DEFAULT_MAXBOND),
+      word_capacity(WORDS * DEFAULT_MAXBOND + ROW_PADDING_WORDS)
 {
   register_peratom();
 
@@ -94,7 +97,10 @@ void AtomVecMCA::process_args(int narg, char **arg)
       error->all(FLERR, "atom_style mca: unknown keyword '{}' (allowed: maxbond)", arg[iarg]);
     }
   }
-  word_capacity = WORDS * bond_capacity;
+  // one spare cache line per row: rows of 2^n lines would all start in the same cache set
+  // (maxbond 32: 4 KiB apart), and the first entries of neighbouring automata evict each
+  // other (bench/pair_cost.sh: 10 % of the pair time at maxbond 16 and 32)
+  word_capacity = WORDS * bond_capacity + ROW_PADDING_WORDS;
 
   // bonds name their partners by atom ID, so IDs and an atom map are required
   if (atom->tag_enable == 0)
@@ -140,6 +146,18 @@ void AtomVecMCA::data_atom_post(int ilocal)
 {
   AtomVecSphere::data_atom_post(ilocal);
   set_count(ilocal, 0);
+}
+
+/* ----------------------------------------------------------------------
+   restart files (also those written during a run): pair_style mca's lagging mirror entries
+   are brought up to date before the first atom is packed
+------------------------------------------------------------------------- */
+
+void AtomVecMCA::pack_restart_pre(int ilocal)
+{
+  AtomVecSphere::pack_restart_pre(ilocal);
+  if (ilocal != 0) return;
+  if (auto *pair = dynamic_cast<PairMCA *>(force->pair)) pair->mirror_pair_histories();
 }
 
 /* ---------------------------------------------------------------------- */

@@ -26,6 +26,7 @@ class AtomVecMCA : public AtomVecSphere {
   void grow_pointers() override;
   void create_atom_post(int) override;
   void data_atom_post(int) override;
+  void pack_restart_pre(int) override;
 
   // the entry list of local atom i: entries(i)[0 .. nentries(i) - 1]
   int nentries(int i) const { return nbond[i]; }
@@ -45,6 +46,7 @@ class AtomVecMCA : public AtomVecSphere {
 
  private:
   static constexpr int WORDS = sizeof(Entry) / sizeof(double);
+  static constexpr int ROW_PADDING_WORDS = 64 / sizeof(double);
   // per atom: number of entries, and the same in doubles (the length LAMMPS's generic per-atom
   // machinery copies); per-atom rows of bond_capacity entries, registered as doubles so that
   // AtomVec moves them with their atoms (exchange, sort, restart).  Entries are read and
@@ -53,7 +55,7 @@ class AtomVecMCA : public AtomVecSphere {
   int *nword;
   double **entry_words;
   int bond_capacity;    // entries per row (atom_style mca maxbond N)
-  int word_capacity;    // WORDS * bond_capacity
+  int word_capacity;    // WORDS * bond_capacity + ROW_PADDING_WORDS
   void set_count(int i, int n)
   {
     nbond[i] = n;

@@ -15,7 +15,9 @@
 #include "atom_vec_mca.h"
 #include "comm.h"
 #include "error.h"
+#include "force.h"
 #include "modify.h"
+#include "pair_mca.h"
 #include "tokenizer.h"
 #include "utils.h"
 
@@ -55,7 +57,14 @@ FixMCABonds::FixMCABonds(LAMMPS *lmp, int narg, char **arg)
 
 int FixMCABonds::setmask()
 {
-  return 0;
+  return PRE_EXCHANGE | MIN_PRE_EXCHANGE | POST_RUN;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixMCABonds::mirror_histories()
+{
+  if (auto *pair = dynamic_cast<PairMCA *>(force->pair)) pair->mirror_pair_histories();
 }
 
 /* ----------------------------------------------------------------------
@@ -66,6 +75,14 @@ void FixMCABonds::init()
 {
   avec_mca = dynamic_cast<AtomVecMCA *>(atom->avec);
   if (!avec_mca) error->all(FLERR, "fix mca/bonds requires atom_style mca");
+  // a fix before this one may reorder atoms in its pre_exchange while the entries of the
+  // pairs it would mirror are still indexed by the old order
+  for (int i = 0; i < modify->nfix && modify->fix[i] != this; i++)
+    if (modify->fmask[i] & (PRE_EXCHANGE | MIN_PRE_EXCHANGE))
+      error->all(FLERR,
+                 "fix {} ({}) acts before fix {} in pre_exchange; fix mca/bonds must be the "
+                 "first such fix (it is defined by atom_style mca: do not unfix and redefine it)",
+                 modify->fix[i]->id, modify->fix[i]->style, id);
   nentries_written = count_entries();
 }
 
@@ -105,6 +122,7 @@ void FixMCABonds::write_data_section_size(int /*mth*/, int &nx, int &ny)
 
 void FixMCABonds::write_data_section_pack(int /*mth*/, double **buf)
 {
+  mirror_histories();
   const AtomVecMCA &av = *avec_mca;
   int n = 0;
   for (int i = 0; i < atom->nlocal; i++)

@@ -19,7 +19,9 @@ namespace LAMMPS_NS {
 // write_data writes an "N mca bonds" header line and an "MCA Bonds" section,
 // read_data reads them with:  read_data FILE fix MCA_BONDS "mca bonds" "MCA Bonds"
 // atom_style mca creates this fix with ID MCA_BONDS; the bond lists themselves live in the
-// atom style, so the fix holds no per-atom state of its own.
+// atom style, so the fix holds no per-atom state of its own.  It also keeps the two entries of
+// every bond equal (mirror_histories) before atoms migrate: as the first fix with a
+// pre_exchange step, before fixes that reorder atoms there (fix balance, evaporate).
 class FixMCABonds : public Fix {
  public:
   static constexpr const char *DEFAULT_ID = "MCA_BONDS";
@@ -29,6 +31,13 @@ class FixMCABonds : public Fix {
   FixMCABonds(class LAMMPS *, int, char **);
   int setmask() override;
   void init() override;
+  void setup_pre_exchange() override { mirror_histories(); }
+  void pre_exchange() override { mirror_histories(); }
+  void min_pre_exchange() override { mirror_histories(); }
+  void post_run() override { mirror_histories(); }
+  // pair_style mca advances the histories of a pair in one of its two entries: bring the
+  // other up to date before atoms move or are written (restart: atom_style mca calls it)
+  void mirror_histories();
 
   void read_data_header(char *) override;
   void read_data_section(char *, int, char *, tagint) override;

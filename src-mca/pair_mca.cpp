@@ -18,6 +18,7 @@
 #include "comm.h"
 #include "domain.h"
 #include "error.h"
+#include "fix_mca_bonds.h"
 #include "force.h"
 #include "mca_force_terms.h"
 #include "math_const.h"
@@ -237,6 +238,7 @@ void PairMCA::compute(int eflag, int vflag)
   // as LAMMPS's granular styles: the force evaluation of a run's setup does not advance the
   // shear histories, so a run split by a restart integrates them exactly like an unsplit one
   compute_forces(eflag, update->setupflag ? 0.0 : update->dt);
+  mirrors_stale = true;
   if (fail_by_stress) break_by_stress();
 }
 
@@ -248,6 +250,11 @@ void PairMCA::compute(int eflag, int vflag)
 
 void PairMCA::link_entries()
 {
+  if (mirrors_stale)
+    error->one(FLERR,
+               "pair_style mca: atoms moved before the bond histories were mirrored (fix {} "
+               "must exist and come before any other fix with a pre_exchange step)",
+               FixMCABonds::DEFAULT_ID);
   const int nlocal = atom->nlocal;
   for (int i = 0; i < nlocal; i++) avec->compact(i);
   const int inum = list->inum;
@@ -542,10 +549,8 @@ void PairMCA::compute_forces(int eflag, double dt)
 
     Entry &ei = avec->entry(i, mi);
     const Coeffs &c = param[type[i]][type[j]];
+    // the histories advance in i's entry only (j's: mirror_pair_histories)
     const PairForce pf = pair_force(c, g, bonded, ei, dt, eflag);
-    // the rotation histories change only where their springs act (second cache line untouched)
-    const bool rotation = bonded ? (c.bend > 0.0 || c.twist > 0.0) : c.mu_r > 0.0;
-    if (mj >= 0) mirror_histories(ei, avec->entry(j, mj), rotation);
     if (bonded && c.failure == FAIL_BOND) {
       double sigma, tau;
       bond_stresses(pf, g.rmin, sigma, tau);
@@ -570,6 +575,27 @@ void PairMCA::compute_forces(int eflag, double dt)
     if (evflag)
       ev_tally_xyz(i, j, nlocal, 0, pf.energy, 0.0, pf.total[0], pf.total[1], pf.total[2], -del[0],
                    -del[1], -del[2]);
+  });
+}
+
+/* ----------------------------------------------------------------------
+   j's entry of every owned pair takes i's histories with the roles swapped; the rotation
+   histories only where their springs act (elsewhere they stay as they were on both sides)
+------------------------------------------------------------------------- */
+
+void PairMCA::mirror_pair_histories()
+{
+  if (!mirrors_stale) return;
+  mirrors_stale = false;
+  const int *type = atom->type;
+  for_each_neighbor_pair([&](int i, int j, int p) {
+    const int mi = pair_entry[2 * p], mj = pair_entry[2 * p + 1];
+    if (mi < 0 || mj < 0) return;
+    const Entry &ei = avec->entry(i, mi);
+    if (!(ei.bonded() || ei.in_contact())) return;    // pass 2 skipped it: nothing advanced
+    const Coeffs &c = param[type[i]][type[j]];
+    const bool rotation = ei.bonded() ? (c.bend > 0.0 || c.twist > 0.0) : c.mu_r > 0.0;
+    mirror_histories(ei, avec->entry(j, mj), rotation);
   });
 }
 

@@ -79,6 +79,11 @@ class PairMCA : public Pair {
   const Coeffs &coeffs(int itype, int jtype) const { return param[itype][jtype]; }
   double bond_cutoff() const { return max_bond_cut; }
 
+  // A pair of two owned automata advances its histories in the entry of the list's i side
+  // only; this copies them into j's entry (mirrored).  fix mca/bonds calls it before atoms
+  // move or are written (pre_exchange, end of a run, restart and data files).
+  void mirror_pair_histories();
+
  protected:
   int rebond;               // 1 = broken bonds re-form when pressed back to r <= r0
   double solid_fraction;    // V_i = (4/3) pi R_i^3 / solid_fraction in the stress
@@ -91,6 +96,7 @@ class PairMCA : public Pair {
   int nmax;
   int maxpairs;
   int *pair_entry;    // per neighbor pair of this step: entry index in i's list, in j's list
+  bool mirrors_stale = false;    // j's entries of owned pairs lag behind i's (see above)
 
   using Entry = MCA::BondEntry;
   using Vec3 = MCA::Vec3;

@@ -10,6 +10,7 @@
 #include "atom_vec_mca.h"
 #include "compute.h"
 #include "domain.h"
+#include "fix.h"
 #include "force.h"
 #include "math_const.h"
 #include "modify.h"
@@ -436,6 +437,71 @@ TEST_F(MCAPulledBar, SameResultOnOtherProcessorGrids)
     EXPECT_EQ(broken_bonds(), broken) << grid;
     EXPECT_LT(max_relative_difference(state, other), 1e-10) << grid;
   }
+}
+
+// pair_style mca advances a pair's histories in the entry of the neighbor list's i side and
+// fix MCA_BONDS mirrors them into the other entry before atoms move or are written: after a
+// run both entries of every pair on a rank hold the same state, r0 and mirrored histories
+// (bit for bit: the mirror only flips signs)
+TEST_F(MCAPulledBar, BothEntriesOfEveryPairAgreeAfterARun)
+{
+  coeffs = STRENGTH_BAR;
+  setup_bar("");
+  command("run " + std::to_string(NSTEPS / 2) + " post no");
+  Atom *atom = lmp->atom;
+  auto *av = dynamic_cast<AtomVecMCA *>(atom->avec);
+  long long bonds = 0, contacts = 0;
+  for (int i = 0; i < atom->nlocal; i++)
+    for (int m = 0; m < av->nentries(i); m++) {
+      const auto &ei = av->entry(i, m);
+      const int j = atom->map(ei.partner);
+      if (j < 0 || j >= atom->nlocal || !(ei.bonded() || ei.in_contact())) continue;
+      const int mj = av->find_entry(j, atom->tag[i]);
+      ASSERT_GE(mj, 0) << atom->tag[i] << "-" << ei.partner;
+      const auto &ej = av->entry(j, mj);
+      ASSERT_EQ(ei.state, ej.state);
+      ASSERT_EQ(ei.r0, ej.r0);
+      for (int d = 0; d < 3; d++) {
+        ASSERT_EQ(ei.gamma[d], -ej.gamma[d]) << atom->tag[i] << "-" << ei.partner;
+        ASSERT_EQ(ei.rolling[d], -ej.rolling[d]) << atom->tag[i] << "-" << ei.partner;
+      }
+      ASSERT_EQ(ei.twist, ej.twist);
+      (ei.bonded() ? bonds : contacts)++;
+    }
+  // the bar is half broken by now: both kinds of pair were checked (each twice)
+  EXPECT_GT(sum_all(bonds), 100);
+  EXPECT_GT(sum_all(contacts), 10);
+}
+
+// a restart file written during a run (restart N) carries current histories in both entries
+// of every pair: a run continued from it matches the unsplit run (undamped, as below)
+TEST_F(MCAPulledBar, RestartWrittenDuringARunContinuesIt)
+{
+  coeffs = "k 1000 eps_max 0.3 chi 50 g 100 mu 0.5 break bond sigma_t 15 c 20 phi 20 bend 1 "
+           "twist 1 mu_r 0.1";
+  setup_bar("");
+  command("run " + std::to_string(NSTEPS) + " post no");
+  const auto reference = gather_state(lmp->atom);
+  const long long broken = broken_bonds();
+  ASSERT_GT(broken, 10);
+  command("clear");
+  setup_bar("");
+  const std::string base = scratch("midrun");
+  const int half = NSTEPS / 2 + 7;    // not a multiple of the neighbor checks' pattern
+  commands({"restart " + std::to_string(half) + " " + base + ".*",
+            "run " + std::to_string(NSTEPS / 2 + 300) + " post no"});
+  const std::string file = base + "." + std::to_string(half);
+  command("clear");
+  commands({"read_restart " + file, "comm_modify vel yes", "neighbor 0.3 bin",
+            "neigh_modify every 1 delay 0 check yes"});
+  fixes();
+  command("run " + std::to_string(NSTEPS - half) + " post no");
+  EXPECT_EQ(broken_bonds(), broken);
+  // as the restart variant of RunSplitByRestartOrDataFileMatchesUnsplit (stale mirror
+  // entries give ~1e-2)
+  EXPECT_LT(max_relative_difference(reference, gather_state(lmp->atom)), 1e-8);
+  MPI_Barrier(MPI_COMM_WORLD);
+  if (me == 0) std::remove(file.c_str());
 }
 
 TEST_F(MCAPulledBar, NewtonOnAndOffIdentical)

@@ -54,6 +54,9 @@ foreach(np 1 2)
   mca_add_cli_test(bond_out_of_range ${np} 1
                    "ERROR.*pair_style mca: bonded partner 4 of atom 3 [(]distance 5[)] is not in the neighbor list"
                    -in bond_range.in -var data data/bond_out_of_range.data)
+  mca_add_cli_test(fix_bonds_not_first ${np} 1
+                   "${E}fix bal [(]balance[)] acts before fix MCA_BONDS in pre_exchange. fix mca/bonds must be the first such fix"
+                   -in fix_order.in)
   mca_add_cli_test(data_bond_list_overfull ${np} 1
                    "${E}read_data: atom 2 has more MCA Bonds entries than atom_style mca maxbond = 1"
                    -in read_bonds.in -var data data/bonded4.data -var maxbond 1)
