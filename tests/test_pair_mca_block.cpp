@@ -149,6 +149,74 @@ class MCABlock : public MCATest::LammpsTest {
 };
 
 /* ----------------------------------------------------------------------
+   modal damping of bonds: with eta_n = beta k and a tangential viscosity in the same ratio to
+   the shear spring (eta / r0 = beta 2 g / r0) the damping matrix is beta times the stiffness
+   matrix (chi = 0), so every normal mode rings down at zeta = beta omega / 2 (stiffness-
+   proportional Rayleigh damping; doc/pair_mca.rst, damping).  Reference: that formula with the
+   mode's measured frequency, for the first two longitudinal modes of a free bonded bar (their
+   velocity shapes cos(m pi x / L) as initial condition); log decrement of the modal coordinate
+   over 8 periods.  Measured to 1e-4 (0.01249 and 0.02491); tolerance 1 %: the excitation is
+   not exactly the lattice's mode (lateral contraction, end planes), what remains of the other
+   modes beats on the peaks.
+------------------------------------------------------------------------- */
+
+TEST_F(MCABlock, LongitudinalModesRingDownAtStiffnessProportionalDamping)
+{
+  const double beta = 0.004, k = 1000.0, g = 250.0, dt = 0.002;
+  std::vector<double> zeta_of_mode, omega_of_mode;
+  for (int mode : {1, 2}) {
+    command("clear");
+    make_block(16, 2, 2,
+               "k 1000 eps_max 0.3 g 250 eta_n " + num(beta * k) + " eta " + num(beta * 2.0 * g));
+    // 32 planes x = n h (h = a/2): the free-free chain's mode cos(m pi (x + h/2) / (32 h))
+    const double h = std::sqrt(2.0) / 2.0, length = 32 * h;
+    const std::string shape =
+        "cos(PI*" + std::to_string(mode) + "*(X+" + num(h / 2) + ")/" + num(length) + ")";
+    auto with = [&](const std::string &x) {
+      std::string s = shape;
+      s.replace(s.find('X'), 1, x);
+      return s;
+    };
+    commands({"variable vx atom 0.01*" + with("x"), "velocity all set v_vx NULL NULL units box",
+              "fix x0 all store/state 0 x", "variable q atom " + with("f_x0") + "*(x-f_x0)",
+              "compute q all reduce sum v_q", "fix qt all vector 1 c_q", "fix move all nve/sphere",
+              "timestep " + num(dt), "thermo 0"});
+    // periods: about 1.5 (mode 1) and 0.75 (mode 2) time units
+    command("run " + std::to_string(mode == 1 ? 7000 : 3500) + " post no");
+    Fix *qt = lmp->modify->fix[lmp->modify->find_fix("qt")];
+    std::vector<double> q(qt->size_vector);
+    for (int s = 0; s < qt->size_vector; s++) q[s] = qt->compute_vector(s);
+    std::vector<double> t_peak, ln_peak;
+    for (size_t s = 1; s + 1 < q.size(); s++)
+      if (q[s] > 0.0 && q[s] > q[s - 1] && q[s] >= q[s + 1]) {
+        t_peak.push_back(s * dt);
+        ln_peak.push_back(std::log(q[s]));
+      }
+    ASSERT_GE(t_peak.size(), 8u) << "mode " << mode;
+    // least squares ln(peak) = a + slope t over the peaks after the first (other modes decay)
+    double n = 0, st = 0, sl = 0, stt = 0, stl = 0;
+    for (size_t p = 1; p < t_peak.size(); p++) {
+      n++, st += t_peak[p], sl += ln_peak[p], stt += t_peak[p] * t_peak[p];
+      stl += t_peak[p] * ln_peak[p];
+    }
+    const double slope = (n * stl - st * sl) / (n * stt - st * st);
+    const double omega_d = 2.0 * MY_PI * (t_peak.size() - 2) / (t_peak.back() - t_peak[1]);
+    const double omega = std::sqrt(omega_d * omega_d + slope * slope);
+    zeta_of_mode.push_back(-slope / omega);
+    omega_of_mode.push_back(omega);
+    EXPECT_NEAR(-slope / omega, 0.5 * beta * omega, 0.01 * 0.5 * beta * omega) << "mode " << mode;
+  }
+  // the damping ratio grows with the frequency (not a constant loss factor)
+  EXPECT_GT(omega_of_mode[1], 1.8 * omega_of_mode[0]);
+  EXPECT_NEAR(zeta_of_mode[1] / zeta_of_mode[0], omega_of_mode[1] / omega_of_mode[0],
+              0.02 * omega_of_mode[1] / omega_of_mode[0]);
+  if (me == 0)
+    printf("  modal damping: omega %.4g %.4g, zeta %.5g %.5g (beta omega/2 %.5g %.5g)\n",
+           omega_of_mode[0], omega_of_mode[1], zeta_of_mode[0], zeta_of_mode[1],
+           0.5 * beta * omega_of_mode[0], 0.5 * beta * omega_of_mode[1]);
+}
+
+/* ----------------------------------------------------------------------
    undamped bonded block (Hooke + volume + shear springs): total energy, linear and
    angular momentum conserved.  Reference: Noether; tolerance for energy is the issue's
    1e-4 relative drift over 1e5 steps, momenta to accumulated round-off.

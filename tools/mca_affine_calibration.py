@@ -8,7 +8,8 @@ volume fraction phi, Z bonds per automaton) strained affinely, doc/mca_theory.rs
 We fix k_t = k/2 and solve for chi (Poisson ratio) and k (Young's modulus):
     x = lambda/mu = 2 nu / (1 - 2 nu),  mu = E (x + 1) / (3 x + 2).
 Bonds aligned with a uniaxial tension break first, at eps_max ~ sigma_t / E.
-Normal damping: 10 % of critical for a bonded pair, eta_n = 2 zeta sqrt(k m/2); eta = eta_n r0.
+Damping: 5 % of critical for a bonded pair, eta_n = 2 zeta sqrt(k m/2); eta = eta_n r0 (modes of
+frequency w are damped at zeta w / w_pair, w_pair = sqrt(2 k / m): doc/pair_mca.rst, damping).
 The affine estimate ignores non-affine relaxation, so real packings come out softer: treat
 the numbers as a starting point and check them with a virtual test (examples/).
 """
@@ -36,7 +37,7 @@ TARGETS = {
 DIAMETER = 5.0e-3    # automaton diameter [m], a modelling choice
 PHI = 0.60           # volume fraction of the bonded packing
 Z = 6.0              # bonds per automaton in that packing
-ZETA = 0.1           # normal damping ratio of a bonded pair
+ZETA = 0.05          # normal damping ratio of a bonded pair
 
 
 def coefficients(E, nu, sigma_t, bulk_density):
@@ -66,7 +67,7 @@ def main(out):
         "#   density [kg/m^3] and diameter [m] of one automaton (informational; set them with 'set').",
         "# Written by tools/mca_affine_calibration.py: the AFFINE ESTIMATE of doc/mca_theory.rst for",
         f"#   a packing with volume fraction {PHI}, {Z:g} bonds per automaton, d = {DIAMETER} m,",
-        "#   k_t = k/2, 10 % critical normal damping.  Real packings are softer than the affine",
+        f"#   k_t = k/2, {ZETA:.0%} critical normal damping.  Real packings are softer than the affine",
         "#   estimate: check E and nu with a virtual test before relying on these numbers.",
         "# The targets are representative values chosen by the lammps-mca developers within",
         "#   published ranges, not measurements of a particular soil:",

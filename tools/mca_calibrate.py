@@ -16,8 +16,8 @@ sigma_t, this script
           x = nu/(1 - 2 nu), which is close to linear in chi/k (the affine estimate is linear);
        E is proportional to k at fixed chi/k and g/k: k *= E_target/E (chi, g follow);
        sigma_t ~ E eps_max for brittle bonds: eps_max *= (sigma_target/sigma_t)(E/E_target).
-The starting point is the affine estimate of tools/mca_affine_calibration.py; damping is 10 %
-of critical for a bonded pair as there.  The material file records the measured values, the
+The starting point is the affine estimate of tools/mca_affine_calibration.py; damping is 5 %
+of critical for a bonded pair as there (--damping).  The material file records the measured values, the
 packing and the number of iterations (provenance).
 
   tools/mca_calibrate.py --lmp build/lmp_mca --out potentials/soil.mca           # clay loam sand
@@ -62,7 +62,7 @@ def make_packing(args, density, kpack, workdir):
 
 
 def damping(k, density, d):
-    """10 % of critical damping of a bonded pair (as the affine estimate)."""
+    """affine.ZETA (--damping) of critical damping of a bonded pair."""
     mass = density * math.pi * d**3 / 6.0
     eta_n = 2.0 * affine.ZETA * math.sqrt(k * mass / 2.0)
     return eta_n, eta_n * d
@@ -214,7 +214,7 @@ def header(args):
         "cut from a periodic random packing,",
         f"#   d = {args.diameter} m +- {args.dspread:.0%} (uniform), confined at {args.pstar:g} k/d "
         f"(volume fraction {getattr(args, 'phi_measured', PHI_BONDED):.3f}), seed {args.seed},",
-        f"#   bonds: mca_bonds create tol {args.bond_tol}, k_t = k/2, 10 % critical normal damping,",
+        f"#   bonds: mca_bonds create tol {args.bond_tol}, k_t = k/2, {affine.ZETA:.0%} critical normal damping,",
         f"#   glued platens, extensometers on the middle half, loading time to the peak "
         f"{args.transits:g} wave transits.",
         f"#   Tolerances: E {args.tol_E:.0%}, nu {args.tol_nu}, sigma_t {args.tol_sigma:.0%}.  "
@@ -247,6 +247,8 @@ def main():
     parser.add_argument("--seed", type=int, default=4711)
     parser.add_argument("--bond-tol", type=float, default=1e-4)
     parser.add_argument("--transits", type=float, default=30.0)
+    parser.add_argument("--damping", type=float, default=affine.ZETA,
+                        help="damping ratio of a bonded pair (eta_n = 2 zeta sqrt(k m/2))")
     parser.add_argument("--strain-factor", type=float, default=1.6,
                         help="test to this multiple of eps_max (past the peak)")
     parser.add_argument("--tol-E", type=float, default=0.03)
@@ -254,6 +256,9 @@ def main():
     parser.add_argument("--tol-sigma", type=float, default=0.05)
     parser.add_argument("--max-iter", type=int, default=10)
     args = parser.parse_args()
+    if not 0.0 <= args.damping < 1.0:
+        parser.error(f"--damping must be in [0, 1), got {args.damping}")
+    affine.ZETA = args.damping
     args.lmp = os.path.abspath(args.lmp)
     args.workdir = os.path.abspath(args.workdir)
     os.makedirs(args.workdir, exist_ok=True)

@@ -26,6 +26,10 @@ parser.add_argument("--check-clay", nargs=4, type=float, metavar=("C", "PHI", "T
 parser.add_argument("--check-clay-ratio", type=float, metavar="RATIO",
                     help="exit 1 unless the clay's q_u (the test at sigma_3 = 0) is at least "
                     "RATIO times its tensile strength (--clay-tension)")
+parser.add_argument("--clay-slow", help="data file of the unconfined clay test at a lower "
+                    "loading rate")
+parser.add_argument("--check-rate", type=float, metavar="TOL",
+                    help="fail unless the two unconfined clay strengths agree to TOL (relative)")
 parser.add_argument("--check-sand", nargs=3, type=float, metavar=("PHI_LO", "PHI_HI", "C_MAX"),
                     help="exit 1 unless the sand's phi is within [PHI_LO, PHI_HI] deg and its "
                     "c below C_MAX [Pa]")
@@ -72,6 +76,16 @@ if args.clay_tension:
     ratio = f", q_u/sigma_t = {unconfined[0] / tensile_strength:.2f}" if unconfined else ""
     lines.append(f"clay: tensile strength {tensile_strength / 1e3:.2f} kPa at strain "
                  f"{-100 * tension[np.argmin(tension[:, 1]), 0]:.3f} %{ratio}")
+slow_strength = None
+if args.clay_slow:
+    slow = np.loadtxt(args.clay_slow)
+    slow_strength = slow[:, 1].max()
+    unconfined = [t["q_f"] for t in materials.get("clay", {"tests": []})["tests"]
+                  if t["sigma3"] == 0.0]
+    change = f", {100 * (slow_strength / unconfined[0] - 1):+.1f} % against the unconfined " \
+             "test above" if unconfined else ""
+    lines.append(f"clay, slower loading: q_u = {slow_strength / 1e3:.2f} kPa at strain "
+                 f"{100 * slow[np.argmax(slow[:, 1]), 0]:.2f} %{change}")
 print("\n".join(lines))
 with open("triaxial_fit.txt", "w") as out:
     out.write("\n".join(lines) + "\n")
@@ -115,6 +129,13 @@ if args.check_clay_ratio and "clay" in materials:
             unconfined[0] < args.check_clay_ratio * tensile_strength:
         failed.append(f"clay q_u {unconfined} Pa, sigma_t {tensile_strength} Pa: expected "
                       f"q_u >= {args.check_clay_ratio:g} sigma_t")
+if args.check_rate:
+    unconfined = [t["q_f"] for t in materials.get("clay", {"tests": []})["tests"]
+                  if t["sigma3"] == 0.0]
+    if not unconfined or slow_strength is None or \
+            abs(slow_strength / unconfined[0] - 1.0) > args.check_rate:
+        failed.append(f"clay q_u {unconfined} Pa at the two rates ({slow_strength} Pa slower): "
+                      f"expected within {100 * args.check_rate:g} %")
 if args.check_sand and "sand" in materials:
     lo, hi, c_max = args.check_sand
     m = materials["sand"]

@@ -93,10 +93,13 @@ mca_add_example(example.seepage seepage "MCA_PLOT_ARGS='--check 0.3'"
 
 # drained triaxial compression (potentials/soil_mohr.mca): the clay's Mohr-Coulomb fit of three
 # tests (sigma_3 = 0, 25, 50 kPa) against the calibration targets c = 15.9 kPa, phi = 25 deg:
-# 10 % and 3 deg (seed 4711 gives 16.0 kPa, 24.4 deg; another packing, seed 11, 17.7 kPa and
-# 22.4 deg: the test is of the stated specimen).  q_u/sigma_t (measured 6.3, 7.3) at least 6,
-# the soil value the set targets.  The sand's fit over sigma_3 = 25-100 kPa in the range of dense sands, phi 30-38 deg, and its
-# intercept c below 10 kPa (a tenth of the largest sigma_3: a granular envelope is curved).
+# 10 % and 3 deg (seed 4711 gives 15.6 kPa, 23.9 deg; the test is of the stated specimen, other
+# packings scatter by ~10 %).  q_u/sigma_t (measured 6.5) at least 6, the soil value the set
+# targets.  Quasi-static: the unconfined strength at a 4x lower rate (0.01875/s) within 5 %
+# (measured -3.2 %; the brittle peak of ~460 automata scatters by ~3 % between rates 0.0375-0.12,
+# at 0.15/s it is 5.7 % below).  The sand's fit over sigma_3 = 25-100 kPa in the range of dense
+# sands, phi 30-38 deg, and its intercept c below 10 kPa (a tenth of the largest sigma_3: a
+# granular envelope is curved).
 mca_add_example(example.triaxial triaxial
-                "MCA_PLOT_ARGS='--check-clay 15.9e3 25 0.10 3 --check-clay-ratio 6 --check-sand 30 38 10e3'"
+                "MCA_CLAY_SLOW_RATE=0.01875 MCA_PLOT_ARGS='--check-clay 15.9e3 25 0.10 3 --check-clay-ratio 6 --check-rate 0.05 --check-sand 30 38 10e3'"
                 "MCA_CLAY_SIGMA3=25e3 MCA_SAND_SIGMA3=25e3" "-var nx 4 -var nz 8 -var rate 0.6" 1800)
