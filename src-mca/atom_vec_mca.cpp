@@ -157,7 +157,7 @@ void AtomVecMCA::pack_restart_pre(int ilocal)
 {
   AtomVecSphere::pack_restart_pre(ilocal);
   if (ilocal != 0) return;
-  if (auto *pair = dynamic_cast<PairMCA *>(force->pair)) pair->mirror_pair_histories();
+  PairMCA::mirror_pair_histories(force);
 }
 
 /* ---------------------------------------------------------------------- */

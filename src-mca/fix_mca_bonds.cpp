@@ -64,7 +64,7 @@ int FixMCABonds::setmask()
 
 void FixMCABonds::mirror_histories()
 {
-  if (auto *pair = dynamic_cast<PairMCA *>(force->pair)) pair->mirror_pair_histories();
+  PairMCA::mirror_pair_histories(force);
 }
 
 /* ----------------------------------------------------------------------

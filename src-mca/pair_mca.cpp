@@ -113,6 +113,8 @@ void PairMCA::allocate()
     }
   type_maxrad = new double[n]();
   type_maxr0 = new double[n]();
+  friction_stride = n;
+  friction.assign(n * n, FrictionAngle{});
 }
 
 /* ---------------------------------------------------------------------- */
@@ -554,7 +556,7 @@ void PairMCA::compute_forces(int eflag, double dt)
     if (bonded && c.failure == FAIL_BOND) {
       double sigma, tau;
       bond_stresses(pf, g.rmin, sigma, tau);
-      if (bond_strength_exceeded(c, sigma, tau)) {
+      if (bond_strength_exceeded(c, friction_of(type[i], type[j]).tan_phi, sigma, tau)) {
         // this step's force stands; the bond breaks at the start of the next force evaluation
         ei.state |= Entry::BREAKING;
         if (mj >= 0) avec->entry(j, mj).state |= Entry::BREAKING;
@@ -599,6 +601,11 @@ void PairMCA::mirror_pair_histories()
   });
 }
 
+void PairMCA::mirror_pair_histories(Force *force)
+{
+  if (auto *pair = dynamic_cast<PairMCA *>(force->pair)) pair->mirror_pair_histories();
+}
+
 /* ----------------------------------------------------------------------
    Love-Weber stress of automaton i from one pair: sym(c (x) F) / V_i with the contact point
    c = lever n and the force F on i; V_i = (4/3) pi R^3 / solid_fraction
@@ -632,10 +639,10 @@ void PairMCA::bond_stresses(const PairForce &pf, double rmin, double &sigma, dou
 }
 
 // tension: sigma >= sigma_t; shear: tau >= c + max(0, -sigma_n) tan(phi)
-bool PairMCA::bond_strength_exceeded(const Coeffs &c, double sigma, double tau)
+bool PairMCA::bond_strength_exceeded(const Coeffs &c, double tan_phi, double sigma, double tau)
 {
   const double compression = MAX(0.0, -sigma);
-  return sigma >= c.sigma_t || tau >= c.cohesion + compression * tan(c.phi * MCA::PI / 180.0);
+  return sigma >= c.sigma_t || tau >= c.cohesion + compression * tan_phi;
 }
 
 /* ----------------------------------------------------------------------
@@ -702,13 +709,7 @@ void PairMCA::break_by_stress()
   MCACompat::forward_comm_pair(comm, this);
   forward_stage = FORWARD_PRESSURE;
   if (fail_by_mohr) average_over_clusters();
-  const int *type = atom->type, ntypes = atom->ntypes;
-  std::vector<double> cos_phi((ntypes + 1) * (ntypes + 1)), sin_phi(cos_phi.size());
-  for (int it = 1; it <= ntypes; it++)
-    for (int jt = 1; jt <= ntypes; jt++) {
-      cos_phi[it * (ntypes + 1) + jt] = cos(param[it][jt].phi * MCA::PI / 180.0);
-      sin_phi[it * (ntypes + 1) + jt] = sin(param[it][jt].phi * MCA::PI / 180.0);
-    }
+  const int *type = atom->type;
   for_each_neighbor_pair([&](int i, int j, int p) {
     const int mi = pair_entry[2 * p], mj = pair_entry[2 * p + 1];
     if (mi < 0 || !avec->entry(i, mi).bonded()) return;
@@ -718,8 +719,8 @@ void PairMCA::break_by_stress()
     double pair_stress[6];
     for (int d = 0; d < 6; d++)
       pair_stress[d] = 0.5 * (automaton_stress[i][d] + automaton_stress[j][d]);
-    const int ij = type[i] * (ntypes + 1) + type[j];
-    if (!pair_stress_exceeded(c, pair_stress, cos_phi[ij], sin_phi[ij])) return;
+    const FrictionAngle &f = friction_of(type[i], type[j]);
+    if (!pair_stress_exceeded(c, pair_stress, f.cos_phi, f.sin_phi)) return;
     avec->entry(i, mi).state |= Entry::BREAKING;    // breaks at the next force evaluation
     if (mj >= 0) avec->entry(j, mj).state |= Entry::BREAKING;
   });

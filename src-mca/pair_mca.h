@@ -15,6 +15,8 @@ PairStyle(mca,PairMCA);
 #include "mca_force_terms.h"
 #include "pair.h"
 
+#include <vector>
+
 namespace LAMMPS_NS {
 
 // Movable Cellular Automata interaction (doc/pair_mca.rst, doc/mca_theory.rst): bonded pairs
@@ -83,6 +85,8 @@ class PairMCA : public Pair {
   // only; this copies them into j's entry (mirrored).  fix mca/bonds calls it before atoms
   // move or are written (pre_exchange, end of a run, restart and data files).
   void mirror_pair_histories();
+  // the same for the pair style in use, if it is pair_style mca
+  static void mirror_pair_histories(class Force *force);
 
  protected:
   int rebond;               // 1 = broken bonds re-form when pressed back to r <= r0
@@ -97,6 +101,16 @@ class PairMCA : public Pair {
   int maxpairs;
   int *pair_entry;    // per neighbor pair of this step: entry index in i's list, in j's list
   bool mirrors_stale = false;    // j's entries of owned pairs lag behind i's (see above)
+  // the friction angle phi of each type pair as the criteria use it, set by init_one
+  struct FrictionAngle {
+    double tan_phi = 0.0, cos_phi = 1.0, sin_phi = 0.0;
+  };
+  std::vector<FrictionAngle> friction;    // index itype * friction_stride + jtype
+  int friction_stride = 0;                // ntypes + 1
+  const FrictionAngle &friction_of(int itype, int jtype) const
+  {
+    return friction[itype * friction_stride + jtype];
+  }
 
   using Entry = MCA::BondEntry;
   using Vec3 = MCA::Vec3;
@@ -131,7 +145,7 @@ class PairMCA : public Pair {
   void add_stress(int i, double lever, const Vec3 &n, const Vec3 &force);
   // the largest normal and shear stresses on a bond's cross-section (forces and moments)
   static void bond_stresses(const PairForce &pf, double rmin, double &sigma, double &tau);
-  static bool bond_strength_exceeded(const Coeffs &c, double sigma, double tau);
+  static bool bond_strength_exceeded(const Coeffs &c, double tan_phi, double sigma, double tau);
   // j's entry holds the histories of i's with the roles swapped: the opposite shear and
   // bending angles, the same twist (the integral of (w_j - w_i) . n_ij is that of
   // (w_i - w_j) . n_ji)

@@ -380,6 +380,9 @@ double PairMCA::init_one(int i, int j)
     param[i][j].mu_r = sqrt(a.mu_r * b.mu_r);
   }
   param[j][i] = param[i][j];
+  const double phi = param[i][j].phi * MCA::PI / 180.0;
+  friction[i * friction_stride + j] = friction[j * friction_stride + i] =
+      FrictionAngle{tan(phi), cos(phi), sin(phi)};
   if (param[i][j].failure == FAIL_STRESS || param[i][j].failure == FAIL_MOHR)
     fail_by_stress = stress_requested = 1;
   if (param[i][j].failure == FAIL_MOHR) fail_by_mohr = 1;

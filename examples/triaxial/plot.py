@@ -67,12 +67,13 @@ for name, m in materials.items():
         lines.append(f"{name}: Mohr-Coulomb fit c = {m['c'] / 1e3:.2f} kPa, phi = "
                      f"{m['phi']:.1f} deg (sigma_1 = {m['q_u'] / 1e3:.2f} kPa + {m['kp']:.3f} "
                      "sigma_3)")
+# peak deviator stresses of the unconfined clay tests (sigma_3 = 0)
+unconfined = [t["q_f"] for t in materials.get("clay", {"tests": []})["tests"]
+              if t["sigma3"] == 0.0]
 tensile_strength = None
 if args.clay_tension:
     tension = np.loadtxt(args.clay_tension)
     tensile_strength = -tension[:, 1].min()
-    unconfined = [t["q_f"] for t in materials.get("clay", {"tests": []})["tests"]
-                  if t["sigma3"] == 0.0]
     ratio = f", q_u/sigma_t = {unconfined[0] / tensile_strength:.2f}" if unconfined else ""
     lines.append(f"clay: tensile strength {tensile_strength / 1e3:.2f} kPa at strain "
                  f"{-100 * tension[np.argmin(tension[:, 1]), 0]:.3f} %{ratio}")
@@ -80,8 +81,6 @@ slow_strength = None
 if args.clay_slow:
     slow = np.loadtxt(args.clay_slow)
     slow_strength = slow[:, 1].max()
-    unconfined = [t["q_f"] for t in materials.get("clay", {"tests": []})["tests"]
-                  if t["sigma3"] == 0.0]
     change = f", {100 * (slow_strength / unconfined[0] - 1):+.1f} % against the unconfined " \
              "test above" if unconfined else ""
     lines.append(f"clay, slower loading: q_u = {slow_strength / 1e3:.2f} kPa at strain "
@@ -124,14 +123,11 @@ if args.check_clay and "clay" in materials:
         failed.append(f"clay c {m['c']:.0f} Pa, phi {m['phi']:.1f} deg: expected {c:.0f} Pa "
                       f"(+-{100 * tol_c:g} %), {phi:g} deg (+-{tol_phi:g})")
 if args.check_clay_ratio and "clay" in materials:
-    unconfined = [t["q_f"] for t in materials["clay"]["tests"] if t["sigma3"] == 0.0]
     if not unconfined or tensile_strength is None or \
             unconfined[0] < args.check_clay_ratio * tensile_strength:
         failed.append(f"clay q_u {unconfined} Pa, sigma_t {tensile_strength} Pa: expected "
                       f"q_u >= {args.check_clay_ratio:g} sigma_t")
 if args.check_rate:
-    unconfined = [t["q_f"] for t in materials.get("clay", {"tests": []})["tests"]
-                  if t["sigma3"] == 0.0]
     if not unconfined or slow_strength is None or \
             abs(slow_strength / unconfined[0] - 1.0) > args.check_rate:
         failed.append(f"clay q_u {unconfined} Pa at the two rates ({slow_strength} Pa slower): "
