@@ -40,8 +40,8 @@ Z = 6.0              # bonds per automaton in that packing
 ZETA = 0.05          # normal damping ratio of a bonded pair
 
 
-def coefficients(E, nu, sigma_t, bulk_density):
-    r0 = DIAMETER
+def coefficients(E, nu, sigma_t, bulk_density, diameter=DIAMETER):
+    r0 = diameter
     n = PHI / (math.pi * r0**3 / 6.0)
     C = n * Z * r0 * r0 / 2.0
     S = math.pi * r0 * r0 / 4.0

@@ -6,23 +6,29 @@ sigma_t, this script
   1. packs a periodic box (ncell x ncell x 2 ncell mean diameters) of polydisperse automata
      (tools/virtual/in.pack: random insertion, frictionless compression, confinement at the
      pressure pstar k/d, relaxation),
-  2. cuts it open into a free specimen, bonds it and pulls it apart between two glued platens
-     (tools/virtual/in.tension, examples/common/specimen.lmp, the same specimen as
-     examples/uniaxial) and measures with extensometers on its middle half E (slope of stress
-     vs strain before the first bond breaks) and nu (the lateral contraction over the axial strain in
-     the same range), and sigma_t (the peak stress),
-  3. updates the coefficients and repeats until all three are within tolerance:
+  2. bonds the periodic cell and strains it along x, y and z in turn (uniaxial strain, the other
+     directions fixed; tools/virtual/in.bulk): the Lame constants averaged over the three
+     directions give the BULK E and nu - the material's moduli, without a free surface,
+  3. cuts the packing open into a free specimen, bonds it and pulls it apart between two glued
+     platens (tools/virtual/in.tension, examples/common/specimen.lmp, the same specimen as
+     examples/uniaxial): the peak stress is sigma_t; extensometers on its middle half give the
+     specimen's E and nu (recorded: a free specimen of this size is softer than the bulk, its
+     surface automata have fewer bonds),
+  4. updates the coefficients and repeats until bulk E, bulk nu and sigma_t are within tolerance:
        nu depends only on the ratio chi/k (at the fixed k_t = k/2): secant on lambda/mu-like
           x = nu/(1 - 2 nu), which is close to linear in chi/k (the affine estimate is linear);
        E is proportional to k at fixed chi/k and g/k: k *= E_target/E (chi, g follow);
        sigma_t ~ E eps_max for brittle bonds: eps_max *= (sigma_target/sigma_t)(E/E_target).
 The starting point is the affine estimate of tools/mca_affine_calibration.py; damping is 5 %
-of critical for a bonded pair as there (--damping).  The material file records the measured values, the
-packing and the number of iterations (provenance).
+of critical for a bonded pair as there (--damping).  The material file records the measured
+values, the packing and the number of iterations (provenance).  --verify tests a file on
+another packing (--seed) or another automaton size (--diameter: the file's coefficients are
+rescaled by the size-scaling rule of potentials/README.md first).
 
   tools/mca_calibrate.py --lmp build/lmp_mca --out potentials/soil.mca           # clay loam sand
   tools/mca_calibrate.py --lmp build/lmp_mca --target myclay 12e6 0.35 10e3 1850 0.45 --out my.mca
   tools/mca_calibrate.py --lmp build/lmp_mca --seed 99 --verify my.mca myclay 12e6 0.35 10e3
+  tools/mca_calibrate.py --lmp build/lmp_mca --diameter 0.01 --verify my.mca myclay 12e6 0.35 10e3
 """
 import argparse
 import math
@@ -39,11 +45,12 @@ from lammps_mca.run import LammpsError, lammps_command, run_lammps as run_comman
 
 PHI_BONDED = 0.635   # volume fraction of the confined packing (measured: 0.633-0.640); sets density
 ASPECT = 2.0         # height / width of the tension specimen
+BULK_STRAIN = 0.3    # the bulk cells are strained to this fraction of eps_max (no bond breaks)
 COMMON = os.path.join(HERE, "..", "examples", "common")
 
 
-def run_lammps(args, script, variables, workdir):
-    log = "log." + script[3:]
+def run_lammps(args, script, variables, workdir, log=None):
+    log = log or "log." + script[3:]
     cmd = lammps_command(args.lmp, os.path.join(HERE, "virtual", script), log,
                          {k: str(v) for k, v in variables.items()}, mpiexec=args.mpi)
     try:
@@ -104,10 +111,71 @@ def tension_test(args, data, coeffs, density, E_guess, workdir, tag):
     return analyse(out)
 
 
+def box_lengths(data):
+    """(lx, ly, lz) of a LAMMPS data file."""
+    lengths = {}
+    for line in open(data):
+        words = line.split()
+        if len(words) == 4 and words[2][1:] == "lo" and words[3][1:] == "hi":
+            lengths[words[2][0]] = float(words[1]) - float(words[0])
+        if len(lengths) == 3:
+            return lengths["x"], lengths["y"], lengths["z"]
+    sys.exit(f"mca_calibrate: {data}: no box bounds")
+
+
+def lame_slopes(path):
+    """d sigma_axial/d strain, d sigma_lateral/d strain of a bulk cell (in.bulk columns), fitted
+    over the part after the first quarter of the strain."""
+    data = np.loadtxt(path)
+    strain, axial, lateral = data[:, 0], data[:, 1], data[:, 2]
+    window = strain > 0.25 * strain.max()
+    if window.sum() < 5:
+        sys.exit(f"mca_calibrate: {path}: fewer than 5 points to fit")
+    return np.polyfit(strain[window], axial[window], 1)[0], \
+        np.polyfit(strain[window], lateral[window], 1)[0]
+
+
+def bulk_test(args, data, coeffs, density, E_guess, workdir, tag):
+    """Bulk E, nu of the periodic bonded cell: uniaxial strain along x, y, z in turn at the same
+    number of wave transits as the tension test; lambda + 2 mu and lambda averaged over them."""
+    wave = math.sqrt(E_guess / (density * PHI_BONDED))
+    strain_max = BULK_STRAIN * coeffs["eps_max"]
+    slopes = []
+    for axis, (direction, length) in enumerate(zip("xyz", box_lengths(data)), start=1):
+        out = os.path.join(workdir, f"bulk_{tag}_{direction}.dat")
+        erate = strain_max * wave / (args.transits * length)    # quasi-static loading
+        run_lammps(args, "in.bulk", dict(data=data, d=args.diameter, density=density,
+                                         tol=args.bond_tol, dir=direction, axis=axis,
+                                         erate=erate, strain_max=strain_max, out=out, **coeffs),
+                   workdir, log=f"log.bulk_{direction}")
+        slopes.append(lame_slopes(out))
+    p_modulus, lam = np.mean(slopes, axis=0)
+    shear = 0.5 * (p_modulus - lam)
+    return dict(E=float(shear * (3.0 * lam + 2.0 * shear) / (lam + shear)),
+                nu=float(lam / (2.0 * (lam + shear))),
+                spread_E=float(np.ptp([m for m, _ in slopes]) / p_modulus))
+
+
+def errors_of(bulk, tension, E_t, nu_t, sigma_t):
+    return bulk["E"] / E_t - 1.0, bulk["nu"] - nu_t, tension["sigma_t"] / sigma_t - 1.0
+
+
+def within(args, errors):
+    return abs(errors[0]) <= args.tol_E and abs(errors[1]) <= args.tol_nu \
+        and abs(errors[2]) <= args.tol_sigma
+
+
+def describe(bulk, tension, errors):
+    return (f"bulk E {bulk['E']/1e6:.3f} MPa, nu {bulk['nu']:.3f}, sigma_t "
+            f"{tension['sigma_t']/1e3:.3f} kPa (errors {errors[0]:+.1%}, {errors[1]:+.3f}, "
+            f"{errors[2]:+.1%}); free specimen E {tension['E']/1e6:.3f} MPa, "
+            f"nu {tension['nu']:.3f}")
+
+
 def calibrate(args, name, E_t, nu_t, sigma_t, rho_bulk, mu):
     d = args.diameter
     density = rho_bulk / PHI_BONDED
-    start = affine.coefficients(E_t, nu_t, sigma_t, rho_bulk)
+    start = affine.coefficients(E_t, nu_t, sigma_t, rho_bulk, d)
     k, chi_ratio, eps_max = start["k"], start["chi"] / start["k"], sigma_t / E_t
     workdir = os.path.join(args.workdir, name)
     os.makedirs(workdir, exist_ok=True)
@@ -116,15 +184,14 @@ def calibrate(args, name, E_t, nu_t, sigma_t, rho_bulk, mu):
     history = []            # (chi/k, x = nu/(1 - 2 nu))
     for it in range(1, args.max_iter + 1):
         coeffs = coefficient_set(k, chi_ratio, eps_max, density, d, mu)
+        bulk = bulk_test(args, data, coeffs, density, E_t, workdir, it)
         m = tension_test(args, data, coeffs, density, E_t, workdir, it)
-        errors = (m["E"] / E_t - 1.0, m["nu"] - nu_t, m["sigma_t"] / sigma_t - 1.0)
+        errors = errors_of(bulk, m, E_t, nu_t, sigma_t)
         print(f"{name} iteration {it}: k {k:.5g} chi {coeffs['chi']:.5g} eps_max {eps_max:.5g} -> "
-              f"E {m['E']/1e6:.3f} MPa, nu {m['nu']:.3f}, sigma_t {m['sigma_t']/1e3:.3f} kPa "
-              f"(errors {errors[0]:+.1%}, {errors[1]:+.3f}, {errors[2]:+.1%})", flush=True)
-        if abs(errors[0]) <= args.tol_E and abs(errors[1]) <= args.tol_nu \
-                and abs(errors[2]) <= args.tol_sigma:
-            return coeffs, m, it, density
-        history.append((chi_ratio, m["nu"] / (1.0 - 2.0 * m["nu"])))
+              + describe(bulk, m, errors), flush=True)
+        if within(args, errors):
+            return coeffs, bulk, m, it, density
+        history.append((chi_ratio, bulk["nu"] / (1.0 - 2.0 * bulk["nu"])))
         x_t = nu_t / (1.0 - 2.0 * nu_t)
         if len(history) >= 2 and abs(history[-1][1] - history[-2][1]) > 1e-6:
             (r0, x0), (r1, x1) = history[-2], history[-1]
@@ -132,10 +199,10 @@ def calibrate(args, name, E_t, nu_t, sigma_t, rho_bulk, mu):
         else:   # first step: as if x were proportional to chi/k
             chi_new = chi_ratio * x_t / max(history[-1][1], 1e-3)
         chi_ratio = max(chi_new, 0.0)
-        eps_max *= (sigma_t / m["sigma_t"]) * (m["E"] / E_t)
-        k *= E_t / m["E"]
+        eps_max *= (sigma_t / m["sigma_t"]) * (bulk["E"] / E_t)
+        k *= E_t / bulk["E"]
     sys.exit(f"mca_calibrate: {name} did not converge in {args.max_iter} iterations "
-             f"(last E {m['E']:.4g} Pa, nu {m['nu']:.4f}, sigma_t {m['sigma_t']:.4g} Pa)")
+             f"(last bulk E {bulk['E']:.4g} Pa, nu {bulk['nu']:.4f}, sigma_t {m['sigma_t']:.4g} Pa)")
 
 
 def read_material(path, name):
@@ -145,35 +212,44 @@ def read_material(path, name):
     except KeyError as error:
         sys.exit(f"mca_calibrate: {error.args[0]}")
     return {key: values.get(key, 0.0) for key in
-            ("k", "eps_max", "chi", "g", "eta", "mu", "eta_n", "density")}
+            ("k", "eps_max", "chi", "g", "eta", "mu", "eta_n", "density", "diameter")}
 
 
 def verify(args, path, name, targets):
-    """One virtual tension test of a material file's coefficients on this packing (seed, size)."""
+    """Bulk cells and a tension test of a material file's coefficients on this packing (seed,
+    size); at another automaton diameter the coefficients are rescaled first."""
     E_t, nu_t, sigma_t = targets
     coeffs = read_material(path, name)
+    s = args.diameter / coeffs["diameter"]
+    if abs(s - 1.0) > 1e-12:
+        coeffs = material.rescaled(coeffs, s)
+        print(f"verify {name}: coefficients rescaled to d = {args.diameter:g} m (x{s:g}): "
+              + ", ".join(f"{key} {coeffs[key]:.6g}" for key in ("k", "g", "eta_n", "eta")))
     density = coeffs.pop("density")
-    workdir = os.path.join(args.workdir, f"verify_{name}_{args.seed}_{args.ncell}")
+    coeffs.pop("diameter")
+    workdir = os.path.join(args.workdir,
+                           f"verify_{name}_{args.seed}_{args.ncell}_{args.diameter:g}")
     os.makedirs(workdir, exist_ok=True)
     data = make_packing(args, density, coeffs["k"], workdir)
+    bulk = bulk_test(args, data, coeffs, density, E_t, workdir, "verify")
     m = tension_test(args, data, coeffs, density, E_t, workdir, "verify")
-    errors = (m["E"] / E_t - 1.0, m["nu"] - nu_t, m["sigma_t"] / sigma_t - 1.0)
-    print(f"verify {name} (seed {args.seed}, {args.ncell}^3 cell, {args.transits:g} transits): "
-          f"E {m['E']/1e6:.3f} MPa, nu {m['nu']:.3f}, sigma_t {m['sigma_t']/1e3:.3f} kPa "
-          f"(errors {errors[0]:+.1%}, {errors[1]:+.3f}, {errors[2]:+.1%})")
-    if abs(errors[0]) > args.tol_E or abs(errors[1]) > args.tol_nu \
-            or abs(errors[2]) > args.tol_sigma:
+    errors = errors_of(bulk, m, E_t, nu_t, sigma_t)
+    print(f"verify {name} (seed {args.seed}, {args.ncell}^3 cell, d {args.diameter:g} m, "
+          f"{args.transits:g} transits): " + describe(bulk, m, errors))
+    if not within(args, errors):
         sys.exit(f"verify {name}: outside the tolerances E {args.tol_E:.0%}, nu {args.tol_nu}, "
                  f"sigma_t {args.tol_sigma:.0%}")
 
 
-def material_lines(args, name, targets, coeffs, measured, iterations, density, note):
+def material_lines(args, name, targets, coeffs, bulk, measured, iterations, density, note):
     E_t, nu_t, s_t, rho_bulk, mu = targets
     return [
         f"# {name}: target E = {E_t/1e6:g} MPa, nu = {nu_t}, sigma_t = {s_t/1e3:g} kPa, "
         f"bulk density {rho_bulk:g} kg/m^3, mu = {mu}",
         f"#   {note}" if note else "#",
-        f"#   virtual tension test ({iterations} iterations): E = {measured['E']/1e6:.4g} MPa, "
+        f"#   periodic bulk cell ({iterations} iterations): E = {bulk['E']/1e6:.4g} MPa, "
+        f"nu = {bulk['nu']:.4f} (E from x, y, z within {bulk['spread_E']:.0%})",
+        f"#   virtual tension test (free specimen): E = {measured['E']/1e6:.4g} MPa, "
         f"nu = {measured['nu']:.4f}, sigma_t = {measured['sigma_t']/1e3:.4g} kPa "
         f"at strain {measured['strain_peak']:.3g}",
         f"material {name} k {coeffs['k']:.6g} eps_max {coeffs['eps_max']:.6g} "
@@ -209,18 +285,22 @@ def header(args):
         "# lammps-mca material file (pair_coeff * * file FILE MAT ...), SI units:",
         "#   k [N/m], eps_max [-], chi [Pa], eta [N s], g [N], mu [-], eta_n [N s/m],",
         "#   density [kg/m^3] and diameter [m] of one automaton (informational; set them with 'set').",
-        "# Written by tools/mca_calibrate.py from VIRTUAL TENSION TESTS (tools/virtual/in.tension):",
-        f"#   a free specimen of {args.ncell} x {args.ncell} x {ASPECT * args.ncell:g} mean diameters "
-        "cut from a periodic random packing,",
+        "# Written by tools/mca_calibrate.py.  E and nu from PERIODIC BULK CELLS (tools/virtual/in.bulk):",
+        f"#   uniaxial strain along x, y, z in turn to {BULK_STRAIN:g} eps_max, the Lame constants averaged;",
+        "#   sigma_t from VIRTUAL TENSION TESTS (tools/virtual/in.tension) of a free specimen of",
+        f"#   {args.ncell} x {args.ncell} x {ASPECT * args.ncell:g} mean diameters cut from the "
+        "same periodic random packing,",
         f"#   d = {args.diameter} m +- {args.dspread:.0%} (uniform), confined at {args.pstar:g} k/d "
         f"(volume fraction {getattr(args, 'phi_measured', PHI_BONDED):.3f}), seed {args.seed},",
-        f"#   bonds: mca_bonds create tol {args.bond_tol}, k_t = k/2, {affine.ZETA:.0%} critical normal damping,",
-        f"#   glued platens, extensometers on the middle half, loading time to the peak "
-        f"{args.transits:g} wave transits.",
+        f"#   bonds: mca_bonds create tol {args.bond_tol}, k_t = k/2, {affine.ZETA:.0%} critical "
+        "normal damping,",
+        "#   glued platens, extensometers on the middle half; loading times (to eps_max in tension, to",
+        f"#   the strain of the bulk cells) {args.transits:g} wave transits.",
         f"#   Tolerances: E {args.tol_E:.0%}, nu {args.tol_nu}, sigma_t {args.tol_sigma:.0%}.  "
         "Use the numbers with the same kind of specimen",
         "#   (examples/common/pack.lmp and specimen.lmp, same pstar, spread and bonding tolerance): a",
-        "#   lattice, a looser packing or a periodic cell of the same coefficients has other moduli.",
+        "#   lattice or a looser packing of the same coefficients has other moduli; a free specimen of",
+        "#   this size is softer than the bulk (its surface automata have fewer bonds).",
     ]
 
 
@@ -283,8 +363,9 @@ def main():
         if targets[2] <= targets[0] * args.bond_tol:
             lines += cohesionless_lines(args, name, targets, note)
             continue
-        coeffs, measured, iterations, density = calibrate(args, name, *targets)
-        lines += material_lines(args, name, targets, coeffs, measured, iterations, density, note)
+        coeffs, bulk, measured, iterations, density = calibrate(args, name, *targets)
+        lines += material_lines(args, name, targets, coeffs, bulk, measured, iterations, density,
+                                note)
     with open(args.out, "w") as f:
         f.write("\n".join(header(args) + [""] + lines))
     print(f"mca_calibrate: wrote {args.out}")

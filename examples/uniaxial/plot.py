@@ -8,7 +8,9 @@ speeds up smoothly at first).  Young's modulus from the platen displacement is p
 includes the constraint of the glued ends.
 """
 import argparse
+import os
 import re
+import sys
 
 import matplotlib
 
@@ -21,9 +23,20 @@ parser.add_argument("data", nargs="*", default=["stress_strain_0.15.dat"])
 parser.add_argument("--check-modulus", nargs=2, type=float, metavar=("E", "TOL"),
                     help="exit 1 unless the extensometer modulus of the first file is within "
                     "relative TOL of E [Pa]")
+parser.add_argument("--check-tension-modulus", nargs=3, metavar=("FILE", "NAME", "TOL"),
+                    help="the same against the free-specimen modulus that material file FILE "
+                    "records for NAME (its virtual tension test, tools/mca_calibrate.py)")
 parser.add_argument("--check-poisson", nargs=2, type=float, metavar=("NU", "TOL"),
                     help="exit 1 unless its Poisson ratio is within TOL of NU")
 args = parser.parse_args()
+if args.check_tension_modulus:
+    sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tools"))
+    from lammps_mca.material import measured_tension  # noqa: E402
+    path, name, tol = args.check_tension_modulus
+    recorded = measured_tension(path, name)
+    if recorded is None:
+        parser.error(f"--check-tension-modulus: {path} records no tension test for {name}")
+    args.check_modulus = (recorded[0], float(tol))
 
 
 def analyse(path):

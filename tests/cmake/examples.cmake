@@ -32,35 +32,43 @@ function(mca_add_example name dir check_env smoke_env smoke_args timeout)
 endfunction()
 
 # the main example at two rates: the extensometer modulus of the free specimen in compression
-# against the clay set's 10 MPa, calibrated in tension on the same kind of specimen.  Over four
-# packings (seeds 4711, 11, 22, 33) compression gives 8.8-10.0 MPa (mean -6 %): 15 %.
-mca_add_example(example.uniaxial uniaxial "MCA_PLOT_ARGS='--check-modulus 10e6 0.15'"
+# against the free specimen's modulus in the clay set's calibration tension test (8.39 MPa;
+# the bulk modulus of the set is 10.3 MPa: a free specimen's surface is softer).  Over four
+# packings (seeds 4711, 11, 22, 33) compression gives 7.41-8.20 MPa (-11.6..-2.2 %, mean
+# -6.8 %; the specimen is smaller, 8 x 8 x 16): 15 %.
+mca_add_example(example.uniaxial uniaxial "MCA_PLOT_ARGS='--check-tension-modulus ${CMAKE_SOURCE_DIR}/potentials/soil.mca clay 0.15'"
                 "MCA_RATES=0.6" "-var nx 6 -var nz 12 -var strain 0.002" 600)
 
-# the calibration helper: calibrate clay on a small specimen (8 x 8 x 16 mean diameters), then
-# test the written coefficients on another packing (seed 2) loaded twice as slowly.  Free
-# specimens of this size differ from packing to packing by about E 4 %, nu 0.02, sigma_t 6 %
-# (one standard deviation, seeds 4711, 2, 11): tolerances of 2.5-3 of them.
-function(mca_add_calibrate name calib_args verify_args labels timeout)
+# the calibration helper: calibrate clay on a small packing (8 x 8 x 16 mean diameters), then
+# test the written coefficients on another packing (seed 2, the tension test loaded twice as
+# slowly) and at twice the automaton diameter (seed 3, the coefficients rescaled by the
+# size-scaling rule).  Bulk E and nu against the targets within 5 % and 0.03 (what the material
+# file promises; measured +0.1 %, +0.004 and +1.5 %, +0.002: periodic cells of ~1100 automata
+# scatter little); sigma_t of the free specimens within 15 % (-13.6 %, +5.9 %; free specimens of
+# this size differ from packing to packing by about 6 % in strength, one standard deviation).
+function(mca_add_calibrate name calib_args verify_args verify2_args labels timeout)
   set(calibrate "${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tools/mca_calibrate.py --lmp $<TARGET_FILE:lmp_mca>")
+  set(verify "--workdir calib --verify calib/clay.mca clay 10e6 0.4 8e3")
   file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/${name})
   add_test(NAME ${name}
-           COMMAND sh -c "rm -rf calib && ${calibrate} --materials clay ${calib_args} --workdir calib --out calib/clay.mca && ${calibrate} ${verify_args} --workdir calib --verify calib/clay.mca clay 10e6 0.4 8e3")
+           COMMAND sh -c "rm -rf calib && ${calibrate} --materials clay ${calib_args} --workdir calib --out calib/clay.mca && ${calibrate} ${verify_args} ${verify} && ${calibrate} ${verify2_args} ${verify}")
   set_tests_properties(${name} PROPERTIES LABELS "${labels}" TIMEOUT ${timeout}
                        WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/${name}
                        ENVIRONMENT "${MCA_TEST_ENV}")
 endfunction()
 # smoke size: a 5-cell specimen, short loading, no tolerance on the result
 set(MCA_CALIB_SMOKE "--ncell 5 --transits 10 --tol-E 1 --tol-nu 1 --tol-sigma 1")
+set(MCA_CALIB_TOL "--tol-E 0.05 --tol-nu 0.03 --tol-sigma 0.15")
 if(NOT MCA_SANITIZE)
   mca_add_calibrate(tools.calibrate "--ncell 8"
-                    "--ncell 8 --seed 2 --transits 60 --tol-E 0.12 --tol-nu 0.06 --tol-sigma 0.15"
-                    "example;full" 900)
+                    "--ncell 8 --seed 2 --transits 60 ${MCA_CALIB_TOL}"
+                    "--ncell 8 --seed 3 --diameter 0.01 ${MCA_CALIB_TOL}"
+                    "example;full" 1200)
   mca_add_calibrate(tools.calibrate.smoke "${MCA_CALIB_SMOKE}" "${MCA_CALIB_SMOKE} --seed 2"
-                    "example;smoke" 900)
+                    "${MCA_CALIB_SMOKE} --seed 3 --diameter 0.01" "example;smoke" 900)
 else()
   mca_add_calibrate(tools.calibrate.smoke "${MCA_CALIB_SMOKE}" "${MCA_CALIB_SMOKE} --seed 2"
-                    "example;smoke;full" 900)
+                    "${MCA_CALIB_SMOKE} --seed 3 --diameter 0.01" "example;smoke;full" 900)
 endif()
 
 # the Brazilian disc: mean stresses over the central cylinder (radius D/4) in the elastic stage
@@ -93,11 +101,11 @@ mca_add_example(example.seepage seepage "MCA_PLOT_ARGS='--check 0.3'"
 
 # drained triaxial compression (potentials/soil_mohr.mca): the clay's Mohr-Coulomb fit of three
 # tests (sigma_3 = 0, 25, 50 kPa) against the calibration targets c = 15.9 kPa, phi = 25 deg:
-# 10 % and 3 deg (seed 4711 gives 15.6 kPa, 23.9 deg; the test is of the stated specimen, other
-# packings scatter by ~10 %).  q_u/sigma_t (measured 6.5) at least 6, the soil value the set
-# targets.  Quasi-static: the unconfined strength at a 4x lower rate (0.01875/s) within 5 %
-# (measured -3.2 %; the brittle peak of ~460 automata scatters by ~3 % between rates 0.0375-0.12,
-# at 0.15/s it is 5.7 % below).  The sand's fit over sigma_3 = 25-100 kPa in the range of dense
+# 10 % and 3 deg (seed 4711 gives 16.8 kPa, 26.6 deg, seed 11 16.5 kPa, 25.2 deg; the test is of
+# the stated specimen, other packings scatter by ~10 %).  q_u/sigma_t (measured 7.3) at least 6,
+# the soil value the set targets.  Quasi-static: the unconfined strength at a 4x lower rate
+# (0.01875/s) within 5 % (measured +0.5 %; the brittle peak of ~460 automata scatters by ~3 %
+# between rates).  The sand's fit over sigma_3 = 25-100 kPa in the range of dense
 # sands, phi 30-38 deg, and its intercept c below 10 kPa (a tenth of the largest sigma_3: a
 # granular envelope is curved).
 mca_add_example(example.triaxial triaxial

@@ -34,7 +34,7 @@ foreach(np 1 2)
       "coeff|1 3 k 10 eps_max 0.1|Numeric index 3 is out of bounds"
       "coeff|* * file ../../potentials/soil.mca granite|material 'granite' [(]type 1[)] not in"
       "coeff|* * file nosuchfile.mca clay|pair_coeff mca file: cannot open 'nosuchfile.mca'"
-      "coeff|* * file ../../potentials/soil.mca clay|mca_bonds create: tol 0.01 must be < eps_max 0.000858"
+      "coeff|* * file ../../potentials/soil.mca clay|mca_bonds create: tol 0.01 must be < eps_max 0.001078"
       "coeff|* * file data/bad_material.mca clay|pair_coeff mca file data/bad_material.mca line 2: k must be > 0, got 0"
       "style|sphere|mca_bonds requires atom_style mca"
       "vel|no|pair_style mca requires ghost velocities: use comm_modify vel yes"
@@ -53,6 +53,11 @@ foreach(np 1 2)
                    -in pair_case.in -var coeff "1 1 k 10 eps_max 1e999")
   mca_add_cli_test(pair_material_file ${np} 0 "^case OK$" -in pair_case.in
                    -var coeff "* * file ../../potentials/soil.mca loam" -var bonds "create all all tol 0.0002")
+endforeach()
+# the bulk cells of tools/mca_calibrate.py (tools/virtual/in.bulk) on a bonded fcc lattice
+# against its exact elastic constants (normal and shear springs, volume force): 1e-3
+foreach(np 1 2)
+  mca_add_cli_test(bulk_fcc ${np} 0 "^bulk fcc OK$" -in bulk_fcc.in)
 endforeach()
 mca_add_cli_test(pair_timestep_warning 1 0 "^WARNING: pair_style mca: timestep 0.1 exceeds 0.0321"
                  -in pair_case.in -var dt 0.1)

@@ -27,3 +27,15 @@ def measured_tension(path, name):
     if not m:
         return None
     return float(m.group(1)) * 1e6, float(m.group(2)), float(m.group(3)) * 1e3
+
+
+# how each coefficient scales with the automaton diameter (d' = s d) for the same macroscopic
+# material: exponent n of s^n (potentials/README.md, another automaton size)
+SIZE_EXPONENTS = {"k": 1, "g": 2, "eta_n": 2, "eta": 3, "diameter": 1}
+
+
+def rescaled(values, s):
+    """The coefficients VALUES ({keyword: value}) for automata s times larger; the stresses
+    (chi, sigma_t, c, ...), dimensionless coefficients and the density are unchanged."""
+    return {k: (v * s ** SIZE_EXPONENTS[k] if k in SIZE_EXPONENTS else v)
+            for k, v in values.items()}
