@@ -11,6 +11,7 @@
 
 #include "atom_vec_mca.h"
 
+#include "comm.h"
 #include "domain.h"
 #include "error.h"
 #include "fix_mca_bonds.h"
@@ -125,6 +126,23 @@ void AtomVecMCA::process_args(int narg, char **arg)
   }
 }
 
+/* ----------------------------------------------------------------------
+   at every init (run, minimize, write_data): after unfix MCA_BONDS the bond lists would have
+   no data-file form and write_data would drop every bond, so the fix is defined again
+------------------------------------------------------------------------- */
+
+void AtomVecMCA::init()
+{
+  AtomVecSphere::init();
+  if (MCACompat::first_fix_by_style(lmp, "^mca/bonds$")) return;
+  if (comm->me == 0)
+    error->warning(FLERR,
+                   "atom_style mca: fix {} (mca/bonds) was removed; defined again, so that data "
+                   "files keep the MCA bond lists",
+                   FixMCABonds::DEFAULT_ID);
+  modify->add_fix(std::string(FixMCABonds::DEFAULT_ID) + " all mca/bonds");
+}
+
 /* ---------------------------------------------------------------------- */
 
 void AtomVecMCA::grow_pointers()
@@ -158,6 +176,14 @@ void AtomVecMCA::pack_restart_pre(int ilocal)
   AtomVecSphere::pack_restart_pre(ilocal);
   if (ilocal != 0) return;
   PairMCA::mirror_pair_histories(force);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void AtomVecMCA::unpack_restart_init(int ilocal)
+{
+  AtomVecSphere::unpack_restart_init(ilocal);
+  lists_unchecked = true;
 }
 
 /* ---------------------------------------------------------------------- */

@@ -23,10 +23,12 @@ class AtomVecMCA : public AtomVecSphere {
   ~AtomVecMCA() override;
 
   void process_args(int, char **) override;
+  void init() override;
   void grow_pointers() override;
   void create_atom_post(int) override;
   void data_atom_post(int) override;
   void pack_restart_pre(int) override;
+  void unpack_restart_init(int) override;
 
   // the entry list of local atom i: entries(i)[0 .. nentries(i) - 1]
   int nentries(int i) const { return nbond[i]; }
@@ -43,6 +45,9 @@ class AtomVecMCA : public AtomVecSphere {
   // remove all entries of local atom i
   void clear_entries(int i) { set_count(i, 0); }
   int maxbond() const { return bond_capacity; }
+  // set when entries were read (data file, restart): fix mca/bonds checks the lists as a whole
+  // at the next init (both sides of every pair present and agreeing)
+  bool lists_unchecked = false;
 
  private:
   static constexpr int WORDS = sizeof(Entry) / sizeof(double);

@@ -14,15 +14,20 @@
 #include "atom.h"
 #include "atom_vec_mca.h"
 #include "comm.h"
+#include "domain.h"
 #include "error.h"
 #include "force.h"
 #include "modify.h"
+#include "neighbor.h"
 #include "pair_mca.h"
 #include "tokenizer.h"
 #include "utils.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <string>
+#include <vector>
 
 using namespace LAMMPS_NS;
 using namespace FixConst;
@@ -33,6 +38,39 @@ constexpr int NCOLUMNS = 11;
 constexpr int NCOLUMNS_SHEAR_ONLY = 7;    // the lines of lammps-mca before rolling histories
 constexpr const char *COLUMN_NAMES =
     "atom-ID partner-ID state r0 gamma_x gamma_y gamma_z rolling_x rolling_y rolling_z twist";
+
+// one entry sent to the rank of its pair (check_lists)
+struct PairRecord {
+  tagint lo, hi;    // the pair's atom IDs, lo < hi
+  tagint owner;     // the atom whose entry this is
+  int state;
+  double r0, gamma[3], rolling[3], twist;
+};
+
+enum PairProblem { ONE_SIDED = 1, STATE_DIFFERS = 2, R0_DIFFERS = 3, HISTORY_DIFFERS = 4 };
+
+// the two sides of a pair computed on two ranks agree to round-off only
+constexpr double R0_TOLERANCE = 1e-9;         // relative
+constexpr double HISTORY_TOLERANCE = 1e-6;    // relative to the larger side, above 1e-12 rad
+
+bool mirrored(double a, double b, double sign)
+{
+  return std::fabs(a - sign * b) <= HISTORY_TOLERANCE * std::max(std::fabs(a), std::fabs(b)) + 1e-12;
+}
+
+int pair_problem(const PairRecord &a, const PairRecord &b)
+{
+  if (a.state != b.state) return STATE_DIFFERS;
+  if (std::fabs(a.r0 - b.r0) > R0_TOLERANCE * std::max(a.r0, b.r0)) return R0_DIFFERS;
+  // a pair neither bonded nor in contact keeps what its histories were when it parted, on each
+  // side as last updated; a new contact starts them from zero
+  if (!(a.state & (MCA::BondEntry::BONDED | MCA::BondEntry::CONTACT))) return 0;
+  for (int d = 0; d < 3; d++)
+    if (!mirrored(a.gamma[d], b.gamma[d], -1.0) || !mirrored(a.rolling[d], b.rolling[d], -1.0))
+      return HISTORY_DIFFERS;
+  if (!mirrored(a.twist, b.twist, 1.0)) return HISTORY_DIFFERS;
+  return 0;
+}
 }    // namespace
 
 /* ---------------------------------------------------------------------- */
@@ -68,6 +106,25 @@ void FixMCABonds::mirror_histories()
 }
 
 /* ----------------------------------------------------------------------
+   at the setup of a run, after the neighbor cutoff is known: the entries are per partner ID,
+   so no automaton may meet two images of one partner in a periodic box
+------------------------------------------------------------------------- */
+
+void FixMCABonds::setup_pre_exchange()
+{
+  const char *axis = "xyz";
+  for (int d = 0; d < 3; d++)
+    if (domain->periodicity[d] && domain->prd[d] < 2.0 * neighbor->cutneighmax)
+      error->all(FLERR,
+                 "fix {}: the periodic box is {} long in {}, less than twice the neighbor cutoff "
+                 "{} (the pair cutoff, which covers the longest MCA bond, plus the skin): an "
+                 "automaton would meet two images of the same partner.  Use a larger box or "
+                 "check the bond lengths r0",
+                 id, domain->prd[d], axis[d], neighbor->cutneighmax);
+  mirror_histories();
+}
+
+/* ----------------------------------------------------------------------
    write_data calls init() on all ranks before proc 0 writes the header
 ------------------------------------------------------------------------- */
 
@@ -83,7 +140,108 @@ void FixMCABonds::init()
                  "fix {} ({}) acts before fix {} in pre_exchange; fix mca/bonds must be the "
                  "first such fix (it is defined by atom_style mca: do not unfix and redefine it)",
                  modify->fix[i]->id, modify->fix[i]->style, id);
+  int unchecked = avec_mca->lists_unchecked ? 1 : 0, unchecked_any = 0;
+  MPI_Allreduce(&unchecked, &unchecked_any, 1, MPI_INT, MPI_MAX, world);
+  if (unchecked_any) check_lists();
   nentries_written = count_entries();
+}
+
+/* ----------------------------------------------------------------------
+   every pair's two entries, read from a data or restart file, meet on the rank of the pair's
+   smaller atom ID: both present, the same state and r0, opposite shear and bending
+   histories and the same twist (PairMCA::mirror_histories)
+------------------------------------------------------------------------- */
+
+void FixMCABonds::check_lists()
+{
+  const AtomVecMCA &av = *avec_mca;
+  std::vector<PairRecord> records;
+  std::vector<int> procs;
+  for (int i = 0; i < atom->nlocal; i++)
+    for (int m = 0; m < av.nentries(i); m++) {
+      const MCA::BondEntry &e = av.entries(i)[m];
+      PairRecord r;
+      r.lo = MIN(atom->tag[i], e.partner);
+      r.hi = MAX(atom->tag[i], e.partner);
+      r.owner = atom->tag[i];
+      r.state = e.state;
+      r.r0 = e.r0;
+      for (int d = 0; d < 3; d++) {
+        r.gamma[d] = e.gamma[d];
+        r.rolling[d] = e.rolling[d];
+      }
+      r.twist = e.twist;
+      records.push_back(r);
+      procs.push_back(static_cast<int>(r.lo % comm->nprocs));
+    }
+  nproblems = 0;
+  problem[0] = problem[1] = problem[2] = 0;
+  char *outbuf = nullptr;
+  comm->rendezvous(1, static_cast<int>(records.size()), reinterpret_cast<char *>(records.data()),
+                   sizeof(PairRecord), 0, procs.data(), &FixMCABonds::check_pairs, 0, outbuf, 0,
+                   this);
+  bigint nproblems_all = 0;
+  MPI_Allreduce(&nproblems, &nproblems_all, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  if (nproblems_all == 0) {
+    avec_mca->lists_unchecked = false;
+    return;
+  }
+  // the problem of the pair with the smallest atom ID (the same for any rank count)
+  tagint lo = nproblems ? MIN(problem[0], problem[1]) : MAXTAGINT, lo_all = 0;
+  MPI_Allreduce(&lo, &lo_all, 1, MPI_LMP_TAGINT, MPI_MIN, world);
+  int me_with = lo == lo_all ? comm->me : comm->nprocs, first = 0;
+  MPI_Allreduce(&me_with, &first, 1, MPI_INT, MPI_MIN, world);
+  MPI_Bcast(problem, 3, MPI_LMP_TAGINT, first, world);
+  const tagint a = problem[0], b = problem[1];
+  std::string what;
+  if (problem[2] == ONE_SIDED)
+    what = fmt::format("atom {} lists partner {}, which does not list atom {} (no atom {}, or its "
+                       "list lacks the pair)",
+                       a, b, a, b);
+  else
+    what = fmt::format("the entries of atoms {} and {} for each other have different {}", a, b,
+                       problem[2] == STATE_DIFFERS ? "states"
+                           : problem[2] == R0_DIFFERS ? "r0"
+                                                      : "histories (shear and bending angles must be "
+                                                        "opposite, twists equal)");
+  error->all(FLERR,
+             "fix {}: the MCA bond lists read from the data or restart file disagree in {} "
+             "pair(s): {}.  Every pair is listed by both atoms with the same state and r0",
+             id, nproblems_all, what);
+}
+
+/* ----------------------------------------------------------------------
+   rendezvous callback: the records of this rank's pairs, sorted by pair and owner
+------------------------------------------------------------------------- */
+
+int FixMCABonds::check_pairs(int n, char *inbuf, int &flag, int *& /*procs*/, char *& /*outbuf*/,
+                             void *ptr)
+{
+  auto *fix = static_cast<FixMCABonds *>(ptr);
+  auto *r = reinterpret_cast<PairRecord *>(inbuf);
+  std::sort(r, r + n, [](const PairRecord &a, const PairRecord &b) {
+    return a.lo != b.lo ? a.lo < b.lo : a.hi != b.hi ? a.hi < b.hi : a.owner < b.owner;
+  });
+  auto report = [fix](tagint atom, tagint partner, int kind) {
+    if (fix->nproblems++ == 0) {
+      fix->problem[0] = atom;
+      fix->problem[1] = partner;
+      fix->problem[2] = kind;
+    }
+  };
+  for (int k = 0; k < n;) {
+    int same = 1;
+    while (k + same < n && r[k + same].lo == r[k].lo && r[k + same].hi == r[k].hi) same++;
+    const PairRecord &a = r[k];
+    const tagint other = a.owner == a.lo ? a.hi : a.lo;
+    if (same != 2 || r[k + 1].owner == a.owner)    // a repeated entry is refused when read
+      report(a.owner, other, ONE_SIDED);
+    else if (const int kind = pair_problem(a, r[k + 1]))
+      report(a.lo, a.hi, kind);
+    k += same;
+  }
+  flag = 0;
+  return 0;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -192,6 +350,7 @@ void FixMCABonds::read_data_section(char * /*keyword*/, int n, char *buf, tagint
 {
   avec_mca = dynamic_cast<AtomVecMCA *>(atom->avec);
   if (!avec_mca) error->all(FLERR, "read_data: MCA Bonds section requires atom_style mca");
+  avec_mca->lists_unchecked = true;
   if (atom->map_style == Atom::MAP_NONE)
     error->all(FLERR, "read_data: MCA Bonds section requires an atom map");
 

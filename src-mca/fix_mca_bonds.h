@@ -31,7 +31,7 @@ class FixMCABonds : public Fix {
   FixMCABonds(class LAMMPS *, int, char **);
   int setmask() override;
   void init() override;
-  void setup_pre_exchange() override { mirror_histories(); }
+  void setup_pre_exchange() override;
   void pre_exchange() override { mirror_histories(); }
   void min_pre_exchange() override { mirror_histories(); }
   void post_run() override { mirror_histories(); }
@@ -55,6 +55,13 @@ class FixMCABonds : public Fix {
 
   bigint count_entries();
   void read_entry(const char *line, tagint id_offset, int &nmatched, tagint *bad_tag);
+
+  // the bond lists as a whole, after they were read: every pair listed by both atoms with the
+  // same state and r0 and mirrored histories (a rendezvous on the pair's smaller atom ID)
+  void check_lists();
+  static int check_pairs(int, char *, int &, int *&, char *&, void *);
+  bigint nproblems = 0;          // pairs that failed the check (this rank, in check_pairs)
+  tagint problem[3] = {0, 0, 0};    // the first of them: atom, partner, kind
 };
 
 }    // namespace LAMMPS_NS

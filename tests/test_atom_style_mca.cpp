@@ -45,14 +45,16 @@ std::vector<Entry> rule_entries(tagint t, tagint natoms)
     Entry e;
     e.partner = p;
     e.state = int((t * p) % 8);
-    e.r0 = 0.9 + 0.001 * p + 1.0 / (3.0 * t);
-    e.gamma[0] = std::sin(double(t)) * p;
-    e.gamma[1] = t / 7.0 - p;
-    e.gamma[2] = std::sqrt(double(t + p));
-    e.rolling[0] = std::cos(double(t * p)) / 3.0;
-    e.rolling[1] = -1.0 / (7.0 + t);
-    e.rolling[2] = std::log(double(p + 1));
-    e.twist = std::sin(double(p)) / t;
+    // the two entries of a pair agree as fix mca/bonds checks after a read: the same state,
+    // r0 and twist, opposite shear and bending angles (all bit for bit)
+    e.r0 = 0.9 + 0.001 * (t + p) + 1.0 / (3.0 * t * p);
+    e.gamma[0] = std::sin(double(t)) * p - std::sin(double(p)) * t;
+    e.gamma[1] = (t - p) / 7.0;
+    e.gamma[2] = std::sqrt(double(t + p)) * double(t - p);
+    e.rolling[0] = std::cos(double(t * p)) / 3.0 * double(t - p);
+    e.rolling[1] = 1.0 / (7.0 + p) - 1.0 / (7.0 + t);
+    e.rolling[2] = std::log(double(t + 1)) - std::log(double(p + 1));
+    e.twist = std::sin(double(t * p)) / double(t + p);
     entries.push_back(e);
   }
   return entries;

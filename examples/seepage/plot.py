@@ -12,10 +12,11 @@ of fix lbe_d3q19 couple drag), against its submerged weight W' = (rho_s - rho_f)
     layer is bonded to the filter and laterally confined (periodic), so the base strains by
     (J - W') / M with M the layer's constrained modulus, measured here from the elastic lift of
     the layer's centre of mass, u = (J - W') L / (3 M) (uniform load, fixed base, free top).
-    Bonds break at a strain (eps_max), so the base fails at the strain sigma_t / E at which the
-    calibration's direct tension test peaks: J_f = W' + M sigma_t / E.  The continuum value of
-    M from the calibrated E, nu, E (1 - nu) / ((1 + nu)(1 - 2 nu)), is printed too (it is
-    sensitive to nu near 0.4).  Measured: the peak of J.
+    Bonds break at a strain (eps_max), so the base fails at the axial strain eps_t at which the
+    calibration's direct tension test peaks (the file records it; sigma_t / E if not):
+    J_f = W' + M eps_t.  The continuum value of M from the tension test's E, nu,
+    E (1 - nu) / ((1 + nu)(1 - 2 nu)), is printed too (it is sensitive to nu near 0.4).
+    Measured: the peak of J.
 Darcy: before failure the superficial flux q (mean lattice velocity u*_z of the VTK output)
 against Ergun's for the drag law as implemented (per-automaton drag, effective diameter
 d sqrt(1 + s^2) for diameters uniform in d (1 +- s)) under the column's head gradient
@@ -37,7 +38,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tools"))
-from lammps_mca.material import measured_tension  # noqa: E402
+from lammps_mca.material import measured_tension, tension_peak_strain  # noqa: E402
 from lammps_mca.vtk import read_pvti  # noqa: E402
 
 parser = argparse.ArgumentParser()
@@ -141,15 +142,16 @@ for n, path in enumerate(files):
         slope = np.polyfit(load[elastic] - W, lift[elastic] * g["d"], 1)[0]
         M = L / (3.0 * slope)
         M_continuum = E * (1 - nu_s) / ((1 + nu_s) * (1 - 2 * nu_s))
-        J_f = W + M * sigma_t / E
+        eps_t = tension_peak_strain(args.material, name) or sigma_t / E
+        J_f = W + M * eps_t
         lines.append(f"  constrained modulus from the elastic lift: M = {1e-6 * M:.2f} MPa "
                      f"(continuum E(1-nu)/((1+nu)(1-2nu)) = {1e-6 * M_continuum:.2f} MPa)")
         lines.append(f"  failure: peak J = {1e-3 * load[peak]:.2f} kPa at {1e3 * t[peak]:.1f} ms; "
-                     f"strain criterion W' + M sigma_t/E = {1e-3 * J_f:.2f} kPa "
+                     f"strain criterion W' + M eps_t = {1e-3 * J_f:.2f} kPa (eps_t {eps_t:.3g}) "
                      f"({100 * (load[peak] / J_f - 1):+.1f} %); with the continuum M "
-                     f"{1e-3 * (W + M_continuum * sigma_t / E):.2f} kPa")
+                     f"{1e-3 * (W + M_continuum * eps_t):.2f} kPa")
         failures.append(("failure load", load[peak] / J_f, 1.0))
-        ax.axhline(1e-3 * J_f, color="tab:red", ls=":", label="W' + M sigma_t / E")
+        ax.axhline(1e-3 * J_f, color="tab:red", ls=":", label="W' + M eps_t")
     ax.set_xlabel("time [s]")
     ax.set_ylabel("load per area [kPa]")
     ax.set_title(f"{name}: seepage-induced failure")

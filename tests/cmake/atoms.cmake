@@ -51,6 +51,21 @@ foreach(np 1 2)
                    -in read_bonds.in -var data data/bad_bond_atom.data)
   mca_add_cli_test(data_bond_duplicate ${np} 1 "${E}read_data: atom 2 lists the same MCA bond partner twice"
                    -in read_bonds.in -var data data/bad_bond_duplicate.data)
+  # the lists as a whole, checked at the first init after read_data (or read_restart)
+  mca_add_cli_test(data_bond_lists_agree ${np} 0 "^bond lists OK$"
+                   -in check_bonds.in -var data data/bonded4.data)
+  mca_add_cli_test(data_bond_one_sided ${np} 1
+                   "${E}fix MCA_BONDS: the MCA bond lists read from the data or restart file disagree in 2 pair[(]s[)]: atom 3 lists partner 4, which does not list atom 3"
+                   -in check_bonds.in -var data data/bad_bond_partner.data)
+  mca_add_cli_test(data_bond_sides_r0 ${np} 1
+                   "${E}fix MCA_BONDS: .* disagree in 1 pair[(]s[)]: the entries of atoms 3 and 4 for each other have different r0"
+                   -in check_bonds.in -var data data/bad_bond_r0_sides.data)
+  mca_add_cli_test(data_bond_sides_state ${np} 1
+                   "${E}fix MCA_BONDS: .* disagree in 1 pair[(]s[)]: the entries of atoms 3 and 4 for each other have different states"
+                   -in check_bonds.in -var data data/bad_bond_state_sides.data)
+  mca_add_cli_test(data_bond_sides_history ${np} 1
+                   "${E}fix MCA_BONDS: .* disagree in 1 pair[(]s[)]: the entries of atoms 3 and 4 for each other have different histories"
+                   -in check_bonds.in -var data data/bad_bond_history_sides.data)
   mca_add_cli_test(bond_out_of_range ${np} 1
                    "ERROR.*pair_style mca: bonded partner 4 of atom 3 [(]distance 5[)] is not in the neighbor list"
                    -in bond_range.in -var data data/bond_out_of_range.data)
@@ -61,6 +76,23 @@ foreach(np 1 2)
                    "${E}read_data: atom 2 has more MCA Bonds entries than atom_style mca maxbond = 1"
                    -in read_bonds.in -var data data/bonded4.data -var maxbond 1)
 endforeach()
+
+# unfix MCA_BONDS: atom_style mca defines the fix again at the next init, write_data keeps the
+# bonds (the file says 6 mca bonds, as the input)
+foreach(np 1 2)
+  add_test(NAME cli.unfix_bonds_kept.np${np}
+           COMMAND ${CLI}/run_case.sh 0
+                   "WARNING: atom_style mca: fix MCA_BONDS [(]mca/bonds[)] was removed. defined again"
+                   --file ${CLI}/tmp.unfix_bonds_np${np}.data "^6 mca bonds$" --
+                   ${MPIEXEC_EXECUTABLE} ${MCA_MPIEXEC_FLAGS} -np ${np} $<TARGET_FILE:lmp_mca>
+                   -log none -in unfix_bonds.in -var data data/bonded4.data
+                   -var out tmp.unfix_bonds_np${np}.data)
+  set_tests_properties(cli.unfix_bonds_kept.np${np} PROPERTIES PROCESSORS ${np} TIMEOUT 60
+                       WORKING_DIRECTORY ${CLI} LABELS "cli;np${np}" ENVIRONMENT "${MCA_TEST_ENV}")
+endforeach()
+mca_add_cli_test(data_bond_beyond_box 1 1
+                 "${E}fix MCA_BONDS: the periodic box is 10 long in x, less than twice the neighbor cutoff"
+                 -in check_bonds.in -var data data/bond_long_r0.data)
 
 # plugin route: needs a LAMMPS built with PKG_PLUGIN (scripts/build-lammps-plugin-host.sh)
 set(MCA_PLUGIN_HOST_LMP "" CACHE FILEPATH "lmp of a LAMMPS with PKG_PLUGIN, same version")

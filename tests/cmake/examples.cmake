@@ -73,9 +73,9 @@ endif()
 
 # the Brazilian disc: mean stresses over the central cylinder (radius D/4) in the elastic stage
 # against Hondros's arc-load solution averaged over the same cylinder; three packings (seeds
-# 4711, 11, 22) scatter both components by up to 4.7 % of |sigma_zz| (the heterogeneity of a
+# 4711, 11, 22) scatter both components by up to 4.0 % of |sigma_zz| (the heterogeneity of a
 # ~500-automaton region): 10 %.  The splitting stress against the maximum tensile strain
-# criterion with the calibrated sigma_t and nu: -7, -18, -15 %, a continuum estimate for a
+# criterion with the calibrated sigma_t and nu: -4.5, -7.3, -8.0 %, a continuum estimate for a
 # discrete network: 25 %.
 mca_add_example(example.brazilian brazilian "MCA_PLOT_ARGS='--check 0.10 0.25'"
                 "" "-var nd 12 -var nt 3 -var squeeze 0.003" 1200)
@@ -83,19 +83,19 @@ mca_add_example(example.brazilian brazilian "MCA_PLOT_ARGS='--check 0.10 0.25'"
 # tillage: clay and sand beds cut by a rigid rough blade at 3 cm depth and 0.25 m/s, against
 # the McKyes-Ali wedge model (plane strain) with c and phi from the example's own periodic direct
 # shear tests of the same materials.  Steady mean draught (second half of the travel) over the
-# residual-strength wedge with the measured heap: clay 1.00, 0.95, 0.73 (seeds 4711, 11, 22),
-# sand 0.79, 0.77, 0.73; the planar wedge over-estimates a rough wall's passive force
-# (log-spiral: ~0.63 of it for delta = phi = 30 deg) and soil-cutting models are rated at
-# +-20-30 % against measured draughts: 0.6..1.25.
+# residual-strength wedge with the measured heap: clay 0.64, 0.77, 0.63 (seeds 4711, 11, 22),
+# sand 0.74, 0.76, 0.75; the planar wedge over-estimates a rough wall's passive force (log-spiral: ~0.63
+# of it for delta = phi = 30 deg) and soil-cutting models are rated at +-20-30 % against
+# measured draughts: 0.6..1.25.
 mca_add_example(example.tillage tillage "MCA_PLOT_ARGS='--check 0.6 1.25'"
                 "MCA_SHEAR_STRESSES='1e3 4e3' MCA_SHEAR_ARGS='-var nx 6 -var ny 4 -var nz 6 -var slip 0.1'"
                 "-var nx 16 -var nz 8 -var ndepth 3 -var travel 2" 3600)
 
 # seepage-induced failure (pair mca + fix lbe_d3q19 couple drag): the bonded layer's failure
-# load against the maximum tensile strain criterion with its measured constrained modulus
-# (three packings, seeds 4711, 11, 22: +9.7, +26.1, +5.2 %; a continuum estimate for a discrete
-# network, like the Brazilian disc's -7..-18 %) and the cohesionless layer's heave load against
-# its submerged weight (Terzaghi; +7.8 %, +7.1 % for seeds 4711, 22): 30 %.
+# load against the maximum tensile strain criterion with its measured constrained modulus and
+# the calibration tension test's strain at the peak (three packings, seeds 4711, 11, 22: +14.2,
+# +24.1, +8.7 %; a continuum estimate for a discrete network) and the cohesionless layer's heave
+# load against its submerged weight (Terzaghi; +7.9 %, +7.6 % for seeds 4711, 22): 30 %.
 mca_add_example(example.seepage seepage "MCA_PLOT_ARGS='--check 0.3'"
                 "" "-var nx 3 -var nlayer 4 -var nh 9 -var ramp_time 0.02" 1800)
 

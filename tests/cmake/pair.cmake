@@ -57,7 +57,7 @@ endforeach()
 # the bulk cells of tools/mca_calibrate.py (tools/virtual/in.bulk) on a bonded fcc lattice
 # against its exact elastic constants (normal and shear springs, volume force): 1e-3
 foreach(np 1 2)
-  mca_add_cli_test(bulk_fcc ${np} 0 "^bulk fcc OK$" -in bulk_fcc.in)
+  mca_add_cli_test(bulk_fcc ${np} 0 "^bulk fcc OK$" -in bulk_fcc.in -var tag np${np})
 endforeach()
 mca_add_cli_test(pair_timestep_warning 1 0 "^WARNING: pair_style mca: timestep 0.1 exceeds 0.0321"
                  -in pair_case.in -var dt 0.1)

@@ -29,6 +29,17 @@ def measured_tension(path, name):
     return float(m.group(1)) * 1e6, float(m.group(2)), float(m.group(3)) * 1e3
 
 
+def tension_peak_strain(path, name):
+    """Axial strain at the peak of the virtual tension test recorded for NAME (extensometers on
+    the middle half), or None if the file records none."""
+    text = open(path).read()
+    if f"# {name}:" not in text:
+        return None
+    block = text[text.index(f"# {name}:"):]
+    m = re.search(r"virtual tension test[^\n]*sigma_t = [0-9.]+ kPa at strain ([0-9.eE+-]+)", block)
+    return float(m.group(1)) if m else None
+
+
 # how each coefficient scales with the automaton diameter (d' = s d) for the same macroscopic
 # material: exponent n of s^n (potentials/README.md, another automaton size)
 SIZE_EXPONENTS = {"k": 1, "g": 2, "eta_n": 2, "eta": 3, "diameter": 1}
