@@ -116,7 +116,7 @@ void FixLbeD3Q19::parse_arguments(int narg, char **arg)
     if (!used)
       error->all(FLERR,
                  "fix lbe_d3q19: unknown keyword '{}' (allowed: dx rho nu nevery force wall "
-                 "collision couple subcells pressure displace vtk)",
+                 "collision mach_max guard couple subcells pressure displace vtk)",
                  arg[iarg]);
     iarg += used;
   }
@@ -141,7 +141,7 @@ static int keyword_yes_no(LAMMPS *lmp, int iarg, int narg, char **arg)
   return 0;
 }
 
-// dx rho nu nevery force collision
+// dx rho nu nevery force collision mach_max guard
 int FixLbeD3Q19::parse_fluid_keyword(int iarg, int narg, char **arg)
 {
   const std::string kw = arg[iarg];
@@ -166,6 +166,23 @@ int FixLbeD3Q19::parse_fluid_keyword(int iarg, int narg, char **arg)
         body_accel[d] = keyword_value(lmp, iarg, d + 1, narg, arg);
     }
     return 4;
+  }
+  if (kw == "mach_max") {
+    mach_max = keyword_value(lmp, iarg, 1, narg, arg);
+    if (!(mach_max > 0.0) || !std::isfinite(mach_max))
+      error->all(FLERR, "fix lbe_d3q19: mach_max must be a finite number > 0, got {}",
+                 arg[iarg + 1]);
+    return 2;
+  }
+  if (kw == "guard") {
+    if (iarg + 1 >= narg) error->all(FLERR, "fix lbe_d3q19: keyword guard needs error or warn");
+    if (strcmp(arg[iarg + 1], "error") == 0)
+      guard_warn = 0;
+    else if (strcmp(arg[iarg + 1], "warn") == 0)
+      guard_warn = 1;
+    else
+      error->all(FLERR, "fix lbe_d3q19: guard must be error or warn, got {}", arg[iarg + 1]);
+    return 2;
   }
   if (kw == "collision") {
     if (iarg + 1 >= narg) error->all(FLERR, "fix lbe_d3q19: keyword collision needs bgk or trt");
@@ -405,6 +422,7 @@ void FixLbeD3Q19::init()
 void FixLbeD3Q19::setup(int /*vflag*/)
 {
   time_fluid = time_coupling = 0.0;
+  mach_warned = guard_warned = 0;
   fluid_steps_at_setup = fluid_steps;
   if (coupling) coupling->check_setup();    // here: the neighbor cutoffs are set after init()
   update_totals();
@@ -467,9 +485,40 @@ void FixLbeD3Q19::step()
   time_coupling += (t1 - t0) + (MPI_Wtime() - t2);
   fluid_steps++;
   if (vtk_every && fluid_steps % vtk_every == 0) write_vtk();
-  if (totals[5] > 0.1 * std::sqrt(3.0) && comm->me == 0)
-    error->warning(FLERR, "fix lbe_d3q19: lattice Mach number {:.3g} (u dt/dx = {:.3g} > 0.1)",
-                   totals[5], totals[5] / std::sqrt(3.0));
+  check_fluid();
+}
+
+/* ----------------------------------------------------------------------
+   the global vector is summed over all ranks every fluid step: a NaN anywhere reaches the mass
+   or momentum, and every rank sees the same numbers (error->all is collective)
+------------------------------------------------------------------------- */
+
+void FixLbeD3Q19::check_fluid()
+{
+  const double mach = totals[5];
+  bool finite = std::isfinite(mach);
+  for (int k = 0; k < 5; k++) finite = finite && std::isfinite(totals[k]);
+  if (!finite || mach > mach_max) {
+    const std::string what =
+        finite ? fmt::format("the lattice Mach number {:.3g} exceeds mach_max {:g}", mach, mach_max)
+               : fmt::format("the fluid is no longer finite (mass {}, momentum {} {} {})",
+                             totals[0], totals[1], totals[2], totals[3]);
+    const std::string message = fmt::format(
+        "fix lbe_d3q19: {} at step {}: the fluid is unstable; check tau = {:.6g} (stable well "
+        "above 1/2), the body force, the fluid step and the speeds of the automata",
+        what, update->ntimestep, tau);
+    if (!guard_warn) error->all(FLERR, message);
+    if (!guard_warned && comm->me == 0)
+      error->warning(FLERR, "{} (guard warn: the run goes on; warned once per run)", message);
+    guard_warned = 1;
+    return;
+  }
+  if (mach > 0.1 * std::sqrt(3.0) && !mach_warned && comm->me == 0)
+    error->warning(FLERR,
+                   "fix lbe_d3q19: lattice Mach number {:.3g} (u dt/dx = {:.3g} > 0.1; warned "
+                   "once per run)",
+                   mach, mach / std::sqrt(3.0));
+  if (mach > 0.1 * std::sqrt(3.0)) mach_warned = 1;
 }
 
 // global vector 7-9: the hydrodynamic force on all automata of the group

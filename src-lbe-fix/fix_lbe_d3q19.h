@@ -77,6 +77,8 @@ class FixLbeD3Q19 : public Fix {
   void initialize(const std::function<void(const double *x, double &rho, double *u)> &field);
   // advance the fluid by one step (what post_force does every nevery steps)
   void step();
+  // after each fluid step: the fluid finite and its lattice Mach number below mach_max
+  void check_fluid();
 
   // what the couplings read and write (lattice units unless said otherwise)
   size_t nodes() const { return rho_node.size(); }
@@ -104,7 +106,11 @@ class FixLbeD3Q19 : public Fix {
   bigint fluid_steps_at_setup = 0;
   double time_fluid = 0.0, time_coupling = 0.0;    // this run, seconds
   int collision_trt = 0;
-  std::array<int, 6> wall;                        // 1 if face (xlo, xhi, ylo, ...) is a wall
+  double mach_max = 1.0;      // a larger lattice Mach number stops the run (guard error)
+  int guard_warn = 0;         // guard warn: a warning instead (once per run)
+  int mach_warned = 0;        // this run has warned about a Mach number above 0.1 sqrt(3)
+  int guard_warned = 0;       // this run has warned about a non-finite or too fast fluid
+  std::array<int, 6> wall;    // 1 if face (xlo, xhi, ylo, ...) is a wall
   std::array<std::array<double, 3>, 6> wall_u;    // wall velocities (physical)
   int stride[3], ncell;         // one halo layer per side; x rows padded to whole cache lines
   D3Q19::LineVector f, fnew;    // populations, SoA: f[q * ncell + cell]

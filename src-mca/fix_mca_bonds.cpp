@@ -55,7 +55,8 @@ constexpr double HISTORY_TOLERANCE = 1e-6;    // relative to the larger side, ab
 
 bool mirrored(double a, double b, double sign)
 {
-  return std::fabs(a - sign * b) <= HISTORY_TOLERANCE * std::max(std::fabs(a), std::fabs(b)) + 1e-12;
+  return std::fabs(a - sign * b) <=
+         HISTORY_TOLERANCE * std::max(std::fabs(a), std::fabs(b)) + 1e-12;
 }
 
 int pair_problem(const PairRecord &a, const PairRecord &b)
@@ -201,9 +202,9 @@ void FixMCABonds::check_lists()
   else
     what = fmt::format("the entries of atoms {} and {} for each other have different {}", a, b,
                        problem[2] == STATE_DIFFERS ? "states"
-                           : problem[2] == R0_DIFFERS ? "r0"
-                                                      : "histories (shear and bending angles must be "
-                                                        "opposite, twists equal)");
+                       : problem[2] == R0_DIFFERS  ? "r0"
+                                                   : "histories (shear and bending angles must be "
+                                                     "opposite, twists equal)");
   error->all(FLERR,
              "fix {}: the MCA bond lists read from the data or restart file disagree in {} "
              "pair(s): {}.  Every pair is listed by both atoms with the same state and r0",

@@ -60,7 +60,7 @@ class FixMCABonds : public Fix {
   // same state and r0 and mirrored histories (a rendezvous on the pair's smaller atom ID)
   void check_lists();
   static int check_pairs(int, char *, int &, int *&, char *&, void *);
-  bigint nproblems = 0;          // pairs that failed the check (this rank, in check_pairs)
+  bigint nproblems = 0;             // pairs that failed the check (this rank, in check_pairs)
   tagint problem[3] = {0, 0, 0};    // the first of them: atom, partner, kind
 };
 

@@ -54,18 +54,11 @@ foreach(np 1 2)
   # the lists as a whole, checked at the first init after read_data (or read_restart)
   mca_add_cli_test(data_bond_lists_agree ${np} 0 "^bond lists OK$"
                    -in check_bonds.in -var data data/bonded4.data)
-  mca_add_cli_test(data_bond_one_sided ${np} 1
-                   "${E}fix MCA_BONDS: the MCA bond lists read from the data or restart file disagree in 2 pair[(]s[)]: atom 3 lists partner 4, which does not list atom 3"
-                   -in check_bonds.in -var data data/bad_bond_partner.data)
-  mca_add_cli_test(data_bond_sides_r0 ${np} 1
-                   "${E}fix MCA_BONDS: .* disagree in 1 pair[(]s[)]: the entries of atoms 3 and 4 for each other have different r0"
-                   -in check_bonds.in -var data data/bad_bond_r0_sides.data)
-  mca_add_cli_test(data_bond_sides_state ${np} 1
-                   "${E}fix MCA_BONDS: .* disagree in 1 pair[(]s[)]: the entries of atoms 3 and 4 for each other have different states"
-                   -in check_bonds.in -var data data/bad_bond_state_sides.data)
-  mca_add_cli_test(data_bond_sides_history ${np} 1
-                   "${E}fix MCA_BONDS: .* disagree in 1 pair[(]s[)]: the entries of atoms 3 and 4 for each other have different histories"
-                   -in check_bonds.in -var data data/bad_bond_history_sides.data)
+  mca_add_cli_cases(bond_lists ${np} check_bonds.in
+      "data|data/bad_bond_partner.data|fix MCA_BONDS: the MCA bond lists read from the data or restart file disagree in 2 pair[(]s[)]: atom 3 lists partner 4, which does not list atom 3"
+      "data|data/bad_bond_r0_sides.data|disagree in 1 pair[(]s[)]: the entries of atoms 3 and 4 for each other have different r0"
+      "data|data/bad_bond_state_sides.data|disagree in 1 pair[(]s[)]: the entries of atoms 3 and 4 for each other have different states"
+      "data|data/bad_bond_history_sides.data|disagree in 1 pair[(]s[)]: the entries of atoms 3 and 4 for each other have different histories")
   mca_add_cli_test(bond_out_of_range ${np} 1
                    "ERROR.*pair_style mca: bonded partner 4 of atom 3 [(]distance 5[)] is not in the neighbor list"
                    -in bond_range.in -var data data/bond_out_of_range.data)

@@ -31,6 +31,8 @@ foreach(np 1 2)
       "args|dx 1.0 rho 1.0 nu 0.1 wall zlo wall zhi couple drag pressure maybe|pressure must be yes or no, got maybe"
       "args|dx 1.0 rho 1.0 nu 0.1 wall zlo wall zhi couple psm displace no|keyword displace applies to couple drag only"
       "args|dx 1.0 rho 1.0 nu 0.1 wall zlo wall zhi couple drag displace 1|displace must be yes or no, got 1"
+      "args|dx 1.0 rho 1.0 nu 0.1 mach_max 0|fix lbe_d3q19: mach_max must be a finite number > 0, got 0"
+      "args|dx 1.0 rho 1.0 nu 0.1 guard maybe|fix lbe_d3q19: guard must be error or warn, got maybe"
       "args|dx 1.0 rho 1.0 nu 0.1 wall zlo wall zhi force v_nothing 0 0|variable nothing for force x does not exist"
       "args|dx 1.0 rho 1.0 nu 0.1 wall zlo wall zhi force 0 0 v_atomic|variable atomic for force z is not equal-style")
   mca_add_cli_cases(lbe ${np} lbe_case.in ${cases})
@@ -53,6 +55,16 @@ foreach(np 1 2)
                    -in lbe_psm_case.in -var mode drag -var diam 0.5 -var comm "vel yes cutoff 1.5"
                    -var bound "p p f" -var walls "wall zlo wall zhi" -var extra "pressure no")
   mca_add_cli_test(lbe_ok ${np} 0 "^lbe case OK$" -in lbe_case.in)
+  # guards: a body force that accelerates the fluid past the lattice's speed stops the run at
+  # the first fluid step above mach_max (lattice Mach 1.3 at step 3); guard warn says so once
+  mca_add_cli_test(lbe_mach_guard ${np} 1
+                   "${E}fix lbe_d3q19: the lattice Mach number 1.3 exceeds mach_max 1 at step 3: the fluid is unstable"
+                   -in lbe_case.in -var bound "p p p" -var nrun 20
+                   -var args "dx 1.0 rho 1.0 nu 0.1 force 0.3 0 0")
+  mca_add_cli_test(lbe_mach_guard_warn ${np} 0
+                   "^WARNING: fix lbe_d3q19: the lattice Mach number 1.3 exceeds mach_max 1 at step 3.*guard warn: the run goes on"
+                   -in lbe_case.in -var bound "p p p" -var nrun 2000
+                   -var args "dx 1.0 rho 1.0 nu 0.1 force 0.3 0 0 guard warn")
 endforeach()
 mca_add_cli_test(lbe_tau_warning 1 0 "WARNING: fix lbe_d3q19: tau = 0.5003 is close to 1/2"
                  -in lbe_case.in -var args "dx 1.0 rho 1.0 nu 0.0001 wall zlo wall zhi")
