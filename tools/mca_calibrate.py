@@ -153,7 +153,7 @@ def bulk_test(args, data, coeffs, density, E_guess, workdir, tag):
     shear = 0.5 * (p_modulus - lam)
     return dict(E=float(shear * (3.0 * lam + 2.0 * shear) / (lam + shear)),
                 nu=float(lam / (2.0 * (lam + shear))),
-                spread_E=float(np.ptp([m for m, _ in slopes]) / p_modulus))
+                spread_M=float(np.ptp([m for m, _ in slopes]) / p_modulus))
 
 
 def errors_of(bulk, tension, E_t, nu_t, sigma_t):
@@ -248,7 +248,7 @@ def material_lines(args, name, targets, coeffs, bulk, measured, iterations, dens
         f"bulk density {rho_bulk:g} kg/m^3, mu = {mu}",
         f"#   {note}" if note else "#",
         f"#   periodic bulk cell ({iterations} iterations): E = {bulk['E']/1e6:.4g} MPa, "
-        f"nu = {bulk['nu']:.4f} (E from x, y, z within {bulk['spread_E']:.0%})",
+        f"nu = {bulk['nu']:.4f} (lambda + 2 mu along x, y, z within {bulk['spread_M']:.0%})",
         f"#   virtual tension test (free specimen): E = {measured['E']/1e6:.4g} MPa, "
         f"nu = {measured['nu']:.4f}, sigma_t = {measured['sigma_t']/1e3:.4g} kPa "
         f"at strain {measured['strain_peak']:.3g}",
