@@ -130,15 +130,23 @@ static double keyword_value(LAMMPS *lmp, int iarg, int k, int narg, char **arg)
   return utils::numeric(FLERR, arg[iarg + k], false, lmp);
 }
 
+// one of two words as the value of keyword arg[iarg]: 0 for first, 1 for second
+static int keyword_choice(LAMMPS *lmp, int iarg, int narg, char **arg, const char *first,
+                          const char *second)
+{
+  if (iarg + 1 >= narg)
+    lmp->error->all(FLERR, "fix lbe_d3q19: keyword {} needs {} or {}", arg[iarg], first, second);
+  if (strcmp(arg[iarg + 1], first) == 0) return 0;
+  if (strcmp(arg[iarg + 1], second) != 0)
+    lmp->error->all(FLERR, "fix lbe_d3q19: {} must be {} or {}, got {}", arg[iarg], first, second,
+                    arg[iarg + 1]);
+  return 1;
+}
+
 // yes/no value of keyword arg[iarg]
 static int keyword_yes_no(LAMMPS *lmp, int iarg, int narg, char **arg)
 {
-  if (iarg + 1 >= narg)
-    lmp->error->all(FLERR, "fix lbe_d3q19: keyword {} needs yes or no", arg[iarg]);
-  if (strcmp(arg[iarg + 1], "yes") == 0) return 1;
-  if (strcmp(arg[iarg + 1], "no") != 0)
-    lmp->error->all(FLERR, "fix lbe_d3q19: {} must be yes or no, got {}", arg[iarg], arg[iarg + 1]);
-  return 0;
+  return 1 - keyword_choice(lmp, iarg, narg, arg, "yes", "no");
 }
 
 // dx rho nu nevery force collision mach_max guard
@@ -175,23 +183,11 @@ int FixLbeD3Q19::parse_fluid_keyword(int iarg, int narg, char **arg)
     return 2;
   }
   if (kw == "guard") {
-    if (iarg + 1 >= narg) error->all(FLERR, "fix lbe_d3q19: keyword guard needs error or warn");
-    if (strcmp(arg[iarg + 1], "error") == 0)
-      guard_warn = 0;
-    else if (strcmp(arg[iarg + 1], "warn") == 0)
-      guard_warn = 1;
-    else
-      error->all(FLERR, "fix lbe_d3q19: guard must be error or warn, got {}", arg[iarg + 1]);
+    guard_warn = keyword_choice(lmp, iarg, narg, arg, "error", "warn");
     return 2;
   }
   if (kw == "collision") {
-    if (iarg + 1 >= narg) error->all(FLERR, "fix lbe_d3q19: keyword collision needs bgk or trt");
-    if (strcmp(arg[iarg + 1], "bgk") == 0)
-      collision_trt = 0;
-    else if (strcmp(arg[iarg + 1], "trt") == 0)
-      collision_trt = 1;
-    else
-      error->all(FLERR, "fix lbe_d3q19: collision must be bgk or trt, got {}", arg[iarg + 1]);
+    collision_trt = keyword_choice(lmp, iarg, narg, arg, "bgk", "trt");
     return 2;
   }
   return 0;
@@ -513,12 +509,14 @@ void FixLbeD3Q19::check_fluid()
     guard_warned = 1;
     return;
   }
-  if (mach > 0.1 * std::sqrt(3.0) && !mach_warned && comm->me == 0)
-    error->warning(FLERR,
-                   "fix lbe_d3q19: lattice Mach number {:.3g} (u dt/dx = {:.3g} > 0.1; warned "
-                   "once per run)",
-                   mach, mach / std::sqrt(3.0));
-  if (mach > 0.1 * std::sqrt(3.0)) mach_warned = 1;
+  if (mach > 0.1 * std::sqrt(3.0) && !mach_warned) {
+    if (comm->me == 0)
+      error->warning(FLERR,
+                     "fix lbe_d3q19: lattice Mach number {:.3g} (u dt/dx = {:.3g} > 0.1; warned "
+                     "once per run)",
+                     mach, mach / std::sqrt(3.0));
+    mach_warned = 1;
+  }
 }
 
 // global vector 7-9: the hydrodynamic force on all automata of the group

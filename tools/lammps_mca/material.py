@@ -15,15 +15,19 @@ def read_material(path, name):
     raise KeyError(f"no material {name} in {path}")
 
 
-def measured_tension(path, name):
-    """(E [Pa], nu, sigma_t [Pa]) of the virtual tension test recorded for NAME by
-    tools/mca_calibrate.py, or None if the file records none."""
+def _recorded(path, name, pattern):
+    """Match of PATTERN in the comment block that tools/mca_calibrate.py writes for NAME, or None."""
     text = open(path).read()
     if f"# {name}:" not in text:
         return None
-    block = text[text.index(f"# {name}:"):]
-    m = re.search(r"virtual tension test[^\n]*E = ([0-9.]+) MPa, nu = ([0-9.]+), "
-                  r"sigma_t = ([0-9.]+) kPa", block)
+    return re.search(pattern, text[text.index(f"# {name}:"):])
+
+
+def measured_tension(path, name):
+    """(E [Pa], nu, sigma_t [Pa]) of the virtual tension test recorded for NAME by
+    tools/mca_calibrate.py, or None if the file records none."""
+    m = _recorded(path, name, r"virtual tension test[^\n]*E = ([0-9.]+) MPa, nu = ([0-9.]+), "
+                  r"sigma_t = ([0-9.]+) kPa")
     if not m:
         return None
     return float(m.group(1)) * 1e6, float(m.group(2)), float(m.group(3)) * 1e3
@@ -32,11 +36,8 @@ def measured_tension(path, name):
 def tension_peak_strain(path, name):
     """Axial strain at the peak of the virtual tension test recorded for NAME (extensometers on
     the middle half), or None if the file records none."""
-    text = open(path).read()
-    if f"# {name}:" not in text:
-        return None
-    block = text[text.index(f"# {name}:"):]
-    m = re.search(r"virtual tension test[^\n]*sigma_t = [0-9.]+ kPa at strain ([0-9.eE+-]+)", block)
+    m = _recorded(path, name, r"virtual tension test[^\n]*sigma_t = [0-9.]+ kPa at strain "
+                  r"([0-9.eE+-]+)")
     return float(m.group(1)) if m else None
 
 
