@@ -18,6 +18,7 @@
 #include "comm.h"
 #include "domain.h"
 #include "error.h"
+#include "mca_input.h"
 #include "input.h"
 #include "lbe_coupling_drag.h"
 #include "lbe_coupling_psm.h"
@@ -127,7 +128,8 @@ static double keyword_value(LAMMPS *lmp, int iarg, int k, int narg, char **arg)
 {
   if (iarg + k >= narg)
     lmp->error->all(FLERR, "fix lbe_d3q19: keyword {} needs {} value(s)", arg[iarg], k);
-  return utils::numeric(FLERR, arg[iarg + k], false, lmp);
+  return MCAInput::finite_number(FLERR, fmt::format("fix lbe_d3q19: {}", arg[iarg]), arg[iarg + k],
+                                 lmp);
 }
 
 // one of two words as the value of keyword arg[iarg]: 0 for first, 1 for second

@@ -22,6 +22,7 @@
 #include "pair_mca.h"
 #include "utils.h"
 
+#include <cmath>
 #include <cstring>
 #include <string>
 
@@ -163,6 +164,12 @@ void AtomVecMCA::create_atom_post(int ilocal)
 void AtomVecMCA::data_atom_post(int ilocal)
 {
   AtomVecSphere::data_atom_post(ilocal);
+  // LAMMPS reads 1e999 as infinity: an infinite diameter or density would pass its checks
+  if (!std::isfinite(atom->radius[ilocal]) || !std::isfinite(atom->rmass[ilocal]))
+    error->one(FLERR,
+               "read_data: atom {} of the Atoms section: diameter and density must be finite "
+               "numbers (got radius {}, mass {})",
+               atom->tag[ilocal], atom->radius[ilocal], atom->rmass[ilocal]);
   set_count(ilocal, 0);
 }
 

@@ -16,6 +16,7 @@
 #include "comm.h"
 #include "domain.h"
 #include "error.h"
+#include "mca_input.h"
 #include "force.h"
 #include "modify.h"
 #include "neighbor.h"
@@ -259,7 +260,14 @@ bigint FixMCABonds::count_entries()
 
 void FixMCABonds::write_data_header(FILE *fp, int /*mth*/)
 {
-  fprintf(fp, BIGINT_FORMAT " %s\n", nentries_written, HEADER_KEYWORD);
+  if (nentries_written >= 0) {
+    fprintf(fp, BIGINT_FORMAT " %s\n", nentries_written, HEADER_KEYWORD);
+    return;
+  }
+  // no init since the lists were read (lmp -restart2data runs write_data noinit): the count,
+  // a sum over all ranks, is known only in write_data_section_size; leave room for it
+  count_offset = ftell(fp);
+  fprintf(fp, "%*s %s\n", COUNT_WIDTH, "", HEADER_KEYWORD);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -267,7 +275,8 @@ void FixMCABonds::write_data_header(FILE *fp, int /*mth*/)
 void FixMCABonds::write_data_section_size(int /*mth*/, int &nx, int &ny)
 {
   // the header was written from the count at init(); refuse to write a file that lies
-  if (count_entries() != nentries_written)
+  nentries_counted = count_entries();
+  if (nentries_written >= 0 && nentries_counted != nentries_written)
     error->all(FLERR,
                "write_data: MCA bond entries changed since init (header says {}); "
                "do not use write_data noinit with atom_style mca",
@@ -303,6 +312,13 @@ void FixMCABonds::write_data_section_pack(int /*mth*/, double **buf)
 
 void FixMCABonds::write_data_section_keyword(int /*mth*/, FILE *fp)
 {
+  if (count_offset >= 0) {    // fill in the header's count (rank 0 writes the file)
+    const long here = ftell(fp);
+    fseek(fp, count_offset, SEEK_SET);
+    fputs(fmt::format("{:<{}}", nentries_counted, COUNT_WIDTH).c_str(), fp);
+    fseek(fp, here, SEEK_SET);
+    count_offset = -1;
+  }
   fprintf(fp, "\n%s # %s\n\n", SECTION_KEYWORD, COLUMN_NAMES);
 }
 
@@ -393,10 +409,13 @@ void FixMCABonds::read_entry(const char *line, tagint id_offset, int &nmatched, 
   tagint itag = 0, jtag = 0;
   int bond_state = 0;
   double bond_r0 = 0.0, gamma[3] = {0.0, 0.0, 0.0}, rolling[3] = {0.0, 0.0, 0.0}, twist = 0.0;
+  const size_t count = words.count();
+  if (count != NCOLUMNS && count != NCOLUMNS_SHEAR_ONLY)
+    error->all(FLERR,
+               "read_data: invalid MCA Bonds line '{}': {} values, expected {} '{}' (or the first "
+               "{})",
+               text, count, NCOLUMNS, COLUMN_NAMES, NCOLUMNS_SHEAR_ONLY);
   try {
-    const size_t count = words.count();
-    if (count != NCOLUMNS && count != NCOLUMNS_SHEAR_ONLY)
-      throw TokenizerException("wrong number of values", "");
     itag = words.next_tagint() + id_offset;
     jtag = words.next_tagint() + id_offset;
     bond_state = words.next_int();
@@ -406,11 +425,17 @@ void FixMCABonds::read_entry(const char *line, tagint id_offset, int &nmatched, 
       for (double &r : rolling) r = words.next_double();
       twist = words.next_double();
     }
-  } catch (TokenizerException &) {
+  } catch (TokenizerException &e) {
     error->all(FLERR,
-               "read_data: invalid MCA Bonds line '{}': expected {} values '{}' (or the first {})",
-               text, NCOLUMNS, COLUMN_NAMES, NCOLUMNS_SHEAR_ONLY);
+               "read_data: invalid MCA Bonds line '{}': {} (columns '{}': two atom IDs and the "
+               "state are integers, the rest numbers)",
+               text, e.what(), COLUMN_NAMES);
   }
+  bool finite = std::isfinite(bond_r0) && std::isfinite(twist);
+  for (int d = 0; d < 3; d++)
+    finite = finite && std::isfinite(gamma[d]) && std::isfinite(rolling[d]);
+  if (!finite)
+    error->all(FLERR, "read_data: MCA Bonds line '{}': every value must be a finite number", text);
   if (itag <= 0 || jtag <= 0 || itag == jtag)
     error->all(FLERR, "read_data: MCA Bonds line '{}': atom IDs must be > 0 and distinct", text);
   if (bond_state < 0 || (bond_state & ~MCA::BondEntry::STATE_BITS))

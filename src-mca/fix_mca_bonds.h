@@ -49,8 +49,11 @@ class FixMCABonds : public Fix {
   void write_data_section(int, FILE *, int, double **, int) override;
 
  private:
-  bigint nentries_header;     // entry count announced by the data file header
-  bigint nentries_written;    // entry count this fix wrote into a data file header
+  bigint nentries_header;         // entry count announced by the data file header
+  bigint nentries_written;        // entry count this fix wrote into a data file header
+  bigint nentries_counted = 0;    // entry count of the data file being written
+  long count_offset = -1;         // rank 0: file position of a header count to fill in
+  static constexpr int COUNT_WIDTH = 20;
   class AtomVecMCA *avec_mca;
 
   bigint count_entries();

@@ -14,6 +14,7 @@
 #include "comm.h"
 #include "domain.h"
 #include "error.h"
+#include "mca_input.h"
 #include "force.h"
 #include "group.h"
 #include "mca_compat.h"
@@ -129,7 +130,7 @@ void MCABonds::parse_create(int narg, char **arg)
   for (int iarg = 3; iarg < narg; iarg += 2) {
     if (iarg + 2 > narg) error->all(FLERR, "mca_bonds create: keyword {} needs a value", arg[iarg]);
     if (strcmp(arg[iarg], "tol") == 0) {
-      tol = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      tol = MCAInput::finite_number(FLERR, "mca_bonds create: tol", arg[iarg + 1], lmp);
       if (tol < 0.0) error->all(FLERR, "mca_bonds create: tol must be >= 0, got {}", arg[iarg + 1]);
     } else if (strcmp(arg[iarg], "r0") == 0) {
       if (strcmp(arg[iarg + 1], "current") == 0)

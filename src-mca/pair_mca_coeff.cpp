@@ -9,6 +9,7 @@
 #include "atom.h"
 #include "comm.h"
 #include "error.h"
+#include "mca_input.h"
 #include "memory.h"
 #include "tokenizer.h"
 #include "utils.h"
@@ -73,9 +74,7 @@ double keyword_value(const Keyword *kw, const std::vector<std::string> &words, s
     lmp->error->all(FLERR, "{}: break must be strain, bond, stress or mohr, got {}", where,
                     words[w + 1]);
   }
-  const double value = utils::numeric(FLERR, words[w + 1].c_str(), false, lmp);
-  if (!std::isfinite(value))
-    lmp->error->all(FLERR, "{}: {} must be a finite number, got {}", where, words[w], words[w + 1]);
+  const double value = MCAInput::finite_number(FLERR, where + ": " + words[w], words[w + 1], lmp);
   if (kw->strictly_positive ? !(value > 0.0) : !(value >= 0.0))
     lmp->error->all(FLERR, "{}: {} must be {} 0, got {}", where, words[w],
                     kw->strictly_positive ? ">" : ">=", words[w + 1]);
@@ -176,7 +175,8 @@ void PairMCA::settings(int narg, char **arg)
     if (strcmp(arg[iarg], "solid_fraction") == 0) {
       if (iarg + 2 > narg)
         error->all(FLERR, "pair_style mca: keyword solid_fraction needs a value");
-      solid_fraction = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      solid_fraction =
+          MCAInput::finite_number(FLERR, "pair_style mca: solid_fraction", arg[iarg + 1], lmp);
       if (!(solid_fraction > 0.0 && solid_fraction <= 1.0))
         error->all(FLERR, "pair_style mca: solid_fraction must be > 0 and <= 1, got {}",
                    arg[iarg + 1]);

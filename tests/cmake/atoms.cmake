@@ -41,7 +41,7 @@ foreach(np 1 2)
                    "${E}read_data data/bad_atoms_line.data: line 3 of the Atoms section .* has 6 values, expected 7"
                    -in read_bonds.in -var data data/bad_atoms_line.data)
   mca_add_cli_test(data_short_bond_line ${np} 1
-                   "${E}read_data: invalid MCA Bonds line '2 3 1 1.0 0 0': expected 11 values .* [(]or the first 7[)]"
+                   "${E}read_data: invalid MCA Bonds line '2 3 1 1.0 0 0': 6 values, expected 11 .* [(]or the first 7[)]"
                    -in read_bonds.in -var data data/bad_bond_line.data)
   mca_add_cli_test(data_bond_state ${np} 1 "${E}read_data: MCA Bonds line '3 4 9 1.0 0 0 0': state must be a sum of the bits 1 bonded, 2 contact, 4 was bonded, 16 breaking"
                    -in read_bonds.in -var data data/bad_bond_state.data)
@@ -51,6 +51,27 @@ foreach(np 1 2)
                    -in read_bonds.in -var data data/bad_bond_atom.data)
   mca_add_cli_test(data_bond_duplicate ${np} 1 "${E}read_data: atom 2 lists the same MCA bond partner twice"
                    -in read_bonds.in -var data data/bad_bond_duplicate.data)
+  # numbers: finite (LAMMPS 2021 reads 1e999 as infinity, 2025 refuses it), numeric
+  set(OOR "Floating point number 1e999 in input script or data file is out of range")
+  set(NOT_FLOAT "Not a valid floating-point number")
+  mca_add_cli_test(data_bond_r0_inf ${np} 1
+                   "${E}read_data: (MCA Bonds line '1 2 1 1e999 0 0 0': every value must be a finite number|invalid MCA Bonds line '1 2 1 1e999 0 0 0': ${NOT_FLOAT}: '1e999')"
+                   -in read_bonds.in -var data data/bad_bond_r0_inf.data)
+  mca_add_cli_test(data_bond_gamma_inf ${np} 1
+                   "${E}read_data: (MCA Bonds line '3 4 1 1.0 0 0 inf': every value must be a finite number|invalid MCA Bonds line '3 4 1 1.0 0 0 inf': ${NOT_FLOAT}: 'inf')"
+                   -in read_bonds.in -var data data/bad_bond_gamma_inf.data)
+  mca_add_cli_test(data_bond_text ${np} 1
+                   "${E}read_data: invalid MCA Bonds line '2 3 1 1.0 0 x 0': ${NOT_FLOAT}: 'x' [(]columns"
+                   -in read_bonds.in -var data data/bad_bond_text.data)
+  mca_add_cli_test(data_atom_diameter_inf ${np} 1
+                   "^ERROR( on proc [01])?: (read_data: atom 2 of the Atoms section: diameter and density must be finite numbers|${OOR})"
+                   -in read_bonds.in -var data data/bad_atom_diameter.data)
+  # lmp -restart2data (write_data noinit: the entry count is summed when the section is written)
+  add_test(NAME cli.restart2data.np${np}
+           COMMAND ${CLI}/restart2data.sh np${np} ${MPIEXEC_EXECUTABLE} ${MCA_MPIEXEC_FLAGS} -np ${np}
+                   -- $<TARGET_FILE:lmp_mca>)
+  set_tests_properties(cli.restart2data.np${np} PROPERTIES PROCESSORS ${np} TIMEOUT 120
+                       WORKING_DIRECTORY ${CLI} LABELS "cli;np${np}" ENVIRONMENT "${MCA_TEST_ENV}")
   # the lists as a whole, checked at the first init after read_data (or read_restart)
   mca_add_cli_test(data_bond_lists_agree ${np} 0 "^bond lists OK$"
                    -in check_bonds.in -var data data/bonded4.data)

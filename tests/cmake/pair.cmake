@@ -51,6 +51,16 @@ foreach(np 1 2)
   mca_add_cli_test(pair_coeff_not_finite ${np} 1
                    "${E}(pair_coeff mca: eps_max must be a finite number, got 1e999|Floating point number 1e999 in input script or data file is out of range)"
                    -in pair_case.in -var coeff "1 1 k 10 eps_max 1e999")
+  foreach(kw "bonds|create all all tol 1e999|mca_bonds create: tol" "pstyle|solid_fraction 1e999|pair_style mca: solid_fraction")
+    string(REPLACE "|" ";" parts "${kw}")
+    list(GET parts 0 var)
+    list(GET parts 1 value)
+    list(GET parts 2 what)
+    string(MAKE_C_IDENTIFIER "${var}" tag)
+    mca_add_cli_test(not_finite_${tag} ${np} 1
+                     "${E}(${what} must be a finite number, got 1e999|Floating point number 1e999 in input script or data file is out of range)"
+                     -in pair_case.in -var ${var} "${value}")
+  endforeach()
   mca_add_cli_test(pair_material_file ${np} 0 "^case OK$" -in pair_case.in
                    -var coeff "* * file ../../potentials/soil.mca loam" -var bonds "create all all tol 0.0002")
 endforeach()
