@@ -5,12 +5,14 @@
 #include "mca_styles.h"
 
 #include "atom.h"
+#include "atom_ids_mca.h"
 #include "atom_vec_mca.h"
 #include "compute_mca_atom.h"
 #include "force.h"
 #include "fix_lbe_d3q19.h"
 #include "fix_mca_bonds.h"
 #include "input.h"
+#include "mca_compat.h"
 #include "lammps.h"
 #include "mca_bonds.h"
 #include "modify.h"
@@ -58,6 +60,10 @@ const MCAStyles::Entry style_table[] = {
      nullptr, nullptr, &make_command<MCABonds>, nullptr, nullptr},
     {"command", "read_data", "read_data checked for atom_style mca",
      nullptr, nullptr, &make_command<ReadDataMCA>, nullptr, nullptr},
+    {"command", "delete_atoms", "delete_atoms keeping the MCA bond lists",
+     nullptr, nullptr, &make_command<DeleteAtomsMCA>, nullptr, nullptr},
+    {"command", MCACompat::reset_atom_ids_command, "reset_atom_ids keeping the MCA bond lists",
+     nullptr, nullptr, &make_command<ResetAtomIDsMCA>, nullptr, nullptr},
     {nullptr, nullptr, nullptr, nullptr, nullptr, nullptr, nullptr, nullptr}};
 // clang-format on
 }    // namespace

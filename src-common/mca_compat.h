@@ -34,6 +34,12 @@
 // 1 with the LAMMPS 2022+ API (checked against 4 Feb 2025), 0 with 29 Sep 2021
 #define MCA_LAMMPS_NEW_API (MCA_LAMMPS_VERSION >= 20220000)
 
+#if MCA_LAMMPS_NEW_API
+#include "reset_atoms_id.h"
+#else
+#include "reset_atom_ids.h"
+#endif
+
 // AtomVecSphere derives from AtomVec *virtually* in 2025: a class derived from it must
 // initialise AtomVec itself (": MCA_ATOMVEC_VIRTUAL_BASE(lmp) AtomVecSphere(lmp)");
 // in 2021 AtomVec is an indirect, non-virtual base and must not be named there.
@@ -180,6 +186,16 @@ inline Fix *first_fix_by_style(LAMMPS *lmp, const std::string &regex)
     if (utils::strmatch(lmp->modify->fix[i]->style, regex)) return lmp->modify->fix[i];
   return nullptr;
 }
+
+// the command that renumbers atom IDs: "reset_atom_ids" (2021, class ResetIDs); in 2025
+// "reset_atoms id", which LAMMPS runs as the command RESET_ATOMS_ID (class ResetAtomsID)
+#if MCA_LAMMPS_NEW_API
+constexpr const char *reset_atom_ids_command = "RESET_ATOMS_ID";
+using ResetAtomIDs = ResetAtomsID;
+#else
+constexpr const char *reset_atom_ids_command = "reset_atom_ids";
+using ResetAtomIDs = ResetIDs;
+#endif
 
 }    // namespace MCACompat
 }    // namespace LAMMPS_NS

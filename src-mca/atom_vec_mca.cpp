@@ -25,25 +25,29 @@
 #include <cmath>
 #include <cstring>
 #include <string>
+#include <unordered_map>
+#include <vector>
 
 using namespace LAMMPS_NS;
 
 // names of our Atom::peratom entries, in the order they are packed (counts first)
 #define MCA_FIELDS "mca_nbond mca_nword mca_entry"
+// moves with its atom within and between ranks, not written to restart or data files
+#define MCA_ID_FIELD " mca_id_before"
 
 /* ---------------------------------------------------------------------- */
 
 AtomVecMCA::AtomVecMCA(LAMMPS *lmp)
     : MCA_ATOMVEC_VIRTUAL_BASE(lmp) AtomVecSphere(lmp), nbond(nullptr), nword(nullptr),
-      entry_words(nullptr), bond_capacity(DEFAULT_MAXBOND),
+      id_before(nullptr), entry_words(nullptr), bond_capacity(DEFAULT_MAXBOND),
       word_capacity(WORDS * DEFAULT_MAXBOND + ROW_PADDING_WORDS)
 {
   register_peratom();
 
   // sphere's fields first, unchanged, so sphere data files, fix nve/sphere, set diameter work
-  fields_grow = MCACompat::field_list("radius rmass omega torque " MCA_FIELDS);
-  fields_copy = MCACompat::field_list("radius rmass omega " MCA_FIELDS);
-  fields_exchange = MCACompat::field_list("radius rmass omega " MCA_FIELDS);
+  fields_grow = MCACompat::field_list("radius rmass omega torque " MCA_FIELDS MCA_ID_FIELD);
+  fields_copy = MCACompat::field_list("radius rmass omega " MCA_FIELDS MCA_ID_FIELD);
+  fields_exchange = MCACompat::field_list("radius rmass omega " MCA_FIELDS MCA_ID_FIELD);
   fields_restart = MCACompat::field_list("radius rmass omega " MCA_FIELDS);
   fields_create = MCACompat::field_list("radius rmass omega mca_nbond mca_nword");
 }
@@ -65,6 +69,7 @@ void AtomVecMCA::register_peratom()
 {
   atom->add_peratom("mca_nbond", &nbond, Atom::INT, 0);
   atom->add_peratom("mca_nword", &nword, Atom::INT, 0);
+  atom->add_peratom("mca_id_before", &id_before, MCACompat::tagint_datatype, 0);
   atom->add_peratom_vary("mca_entry", &entry_words, Atom::DOUBLE, &word_capacity, &nword, 0);
 }
 
@@ -72,7 +77,7 @@ void AtomVecMCA::register_peratom()
 
 void AtomVecMCA::unregister_peratom()
 {
-  const void *ours[] = {&nbond, &nword, &entry_words};
+  const void *ours[] = {&nbond, &nword, &id_before, &entry_words};
   MCACompat::remove_peratom_if(atom, [&](const void *address) {
     for (const void *a : ours)
       if (a == address) return true;
@@ -110,8 +115,9 @@ void AtomVecMCA::process_args(int narg, char **arg)
   atom->map_style = Atom::MAP_YES;
 
   // Comm sizes its exchange buffers from this: one atom with a full bond list
-  // (length + x,v,tag,type,mask,image + radius,rmass,omega + nbond, nword + the entries)
-  maxexchange = 1 + 10 + 5 + 2 + word_capacity;
+  // (length + x,v,tag,type,mask,image + radius,rmass,omega + nbond, nword, id_before + the
+  // entries)
+  maxexchange = 1 + 10 + 5 + 3 + word_capacity;
 
   AtomVecSphere::process_args(0, nullptr);    // static radii; calls setup_fields()
 
@@ -231,4 +237,95 @@ void AtomVecMCA::compact(int i)
     kept++;
   }
   set_count(i, kept);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void AtomVecMCA::remember_ids()
+{
+  for (int i = 0; i < atom->nlocal; i++) id_before[i] = atom->tag[i];
+}
+
+/* ----------------------------------------------------------------------
+   after a command that deleted atoms or renumbered them: every atom's old -> new ID and
+   every entry's question "what is partner p called now?" meet on the rank p % nprocs
+------------------------------------------------------------------------- */
+
+namespace {
+struct RenameRecord {
+  tagint old_id;    // an atom's ID before the command (the key)
+  tagint new_id;    // atom record: its ID now; answer: the partner's ID now, 0 if it is gone
+  int proc;         // question: the rank that asks
+  int i, m;         // question: local atom and entry index there; atom record: m = -1
+};
+}    // namespace
+
+bigint AtomVecMCA::rename_partners()
+{
+  std::vector<RenameRecord> records;
+  std::vector<int> procs;
+  const int nprocs = comm->nprocs;
+  for (int i = 0; i < atom->nlocal; i++) {
+    records.push_back({id_before[i], atom->tag[i], comm->me, i, -1});
+    procs.push_back(static_cast<int>(id_before[i] % nprocs));
+    for (int m = 0; m < nbond[i]; m++) {
+      const tagint partner = entries(i)[m].partner;
+      records.push_back({partner, 0, comm->me, i, m});
+      procs.push_back(static_cast<int>(partner % nprocs));
+    }
+  }
+  char *answers = nullptr;
+  const int nanswers = comm->rendezvous(
+      1, static_cast<int>(records.size()), reinterpret_cast<char *>(records.data()),
+      sizeof(RenameRecord), 0, procs.data(), &AtomVecMCA::answer_renames, 0, answers,
+      sizeof(RenameRecord), this);
+  bigint removed = 0;
+  const auto *a = reinterpret_cast<const RenameRecord *>(answers);
+  for (int k = 0; k < nanswers; k++) {
+    Entry &e = entries(a[k].i)[a[k].m];
+    e.partner = a[k].new_id;
+    if (a[k].new_id == 0) {
+      e.state = 0;    // a free entry, dropped below
+      removed++;
+    }
+  }
+  memory->sfree(answers);
+  if (removed)
+    for (int i = 0; i < atom->nlocal; i++) compact(i);
+  remember_ids();
+  bigint removed_all = 0;
+  MPI_Allreduce(&removed, &removed_all, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  return removed_all;
+}
+
+/* ----------------------------------------------------------------------
+   rendezvous callback: answer every question with the partner's new ID (0 if deleted)
+------------------------------------------------------------------------- */
+
+int AtomVecMCA::answer_renames(int n, char *inbuf, int &flag, int *&procs, char *&outbuf, void *ptr)
+{
+  auto *avec = static_cast<AtomVecMCA *>(ptr);
+  auto *r = reinterpret_cast<RenameRecord *>(inbuf);
+  std::unordered_map<tagint, tagint> now;
+  int nquestions = 0;
+  for (int k = 0; k < n; k++) {
+    if (r[k].m < 0)
+      now[r[k].old_id] = r[k].new_id;
+    else
+      nquestions++;
+  }
+  avec->memory->create(procs, MAX(1, nquestions), "mca:rename_procs");
+  auto *out = static_cast<RenameRecord *>(
+      avec->memory->smalloc(sizeof(RenameRecord) * MAX(1, nquestions), "mca:rename_answers"));
+  int nout = 0;
+  for (int k = 0; k < n; k++) {
+    if (r[k].m < 0) continue;
+    const auto found = now.find(r[k].old_id);
+    out[nout] = r[k];
+    out[nout].new_id = found == now.end() ? 0 : found->second;
+    procs[nout++] = r[k].proc;
+  }
+  outbuf = reinterpret_cast<char *>(out);
+  flag = 2;
+  return nout;
 }

@@ -45,6 +45,13 @@ class AtomVecMCA : public AtomVecSphere {
   // remove all entries of local atom i
   void clear_entries(int i) { set_count(i, 0); }
   int maxbond() const { return bond_capacity; }
+  // LAMMPS commands that delete atoms or change atom IDs (delete_atoms, reset_atom_ids) know
+  // nothing of the partner IDs in the entries: lammps-mca's front ends of those commands call
+  // remember_ids() before and rename_partners() after them.  rename_partners() gives every
+  // entry its partner's new ID and removes the entries of partners that are gone; collective,
+  // returns the number of entries removed (all ranks).
+  void remember_ids();
+  bigint rename_partners();
   // set when entries were read (data file, restart): fix mca/bonds checks the lists as a whole
   // at the next init (both sides of every pair present and agreeing)
   bool lists_unchecked = false;
@@ -58,6 +65,7 @@ class AtomVecMCA : public AtomVecSphere {
   // written only as Entry in this package, the doubles only by LAMMPS's copies (bit for bit).
   int *nbond;
   int *nword;
+  tagint *id_before;    // the atom's ID when remember_ids() was last called (moves with it)
   double **entry_words;
   int bond_capacity;    // entries per row (atom_style mca maxbond N)
   int word_capacity;    // WORDS * bond_capacity + ROW_PADDING_WORDS
@@ -66,6 +74,7 @@ class AtomVecMCA : public AtomVecSphere {
     nbond[i] = n;
     nword[i] = WORDS * n;
   }
+  static int answer_renames(int, char *, int &, int *&, char *&, void *);
   void register_peratom();
   void unregister_peratom();
 };

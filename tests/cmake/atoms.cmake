@@ -72,6 +72,18 @@ foreach(np 1 2)
                    -- $<TARGET_FILE:lmp_mca>)
   set_tests_properties(cli.restart2data.np${np} PROPERTIES PROCESSORS ${np} TIMEOUT 120
                        WORKING_DIRECTORY ${CLI} LABELS "cli;np${np}" ENVIRONMENT "${MCA_TEST_ENV}")
+  # delete_atoms (IDs compressed or kept) and reset_atom_ids keep the bond lists right
+  foreach(kind "compress|compress yes|no" "keep|compress no|no" "reset|compress no|yes")
+    string(REPLACE "|" ";" parts "${kind}")
+    list(GET parts 0 name)
+    list(GET parts 1 renumber)
+    list(GET parts 2 reset)
+    add_test(NAME cli.delete_atoms_${name}.np${np}
+             COMMAND ${CLI}/delete_atoms.sh ${name}_np${np} ${renumber} ${reset}
+                     ${MPIEXEC_EXECUTABLE} ${MCA_MPIEXEC_FLAGS} -np ${np} -- $<TARGET_FILE:lmp_mca>)
+    set_tests_properties(cli.delete_atoms_${name}.np${np} PROPERTIES PROCESSORS ${np} TIMEOUT 120
+                         WORKING_DIRECTORY ${CLI} LABELS "cli;np${np}" ENVIRONMENT "${MCA_TEST_ENV}")
+  endforeach()
   # the lists as a whole, checked at the first init after read_data (or read_restart)
   mca_add_cli_test(data_bond_lists_agree ${np} 0 "^bond lists OK$"
                    -in check_bonds.in -var data data/bonded4.data)
