@@ -127,7 +127,8 @@ add_library(mca_fluid OBJECT
   src-lbe-fix/lbe_coupling_psm.cpp
   src-lbe-fix/lbe_coupling_drag.cpp)
 target_include_directories(mca_fluid PUBLIC src-lbe-fix)
-add_library(mca_app OBJECT src-app/mca_styles.cpp src-app/read_data_mca.cpp src-app/atom_ids_mca.cpp)
+add_library(mca_app OBJECT src-app/mca_styles.cpp src-app/read_data_mca.cpp src-app/atom_ids_mca.cpp
+  src-app/replicate_mca.cpp)
 target_include_directories(mca_app PUBLIC src-app)
 target_link_libraries(mca_app PRIVATE mca_automata mca_fluid)
 foreach(_layer mca_automata mca_fluid mca_app)

@@ -18,6 +18,7 @@
 #include "modify.h"
 #include "pair_mca.h"
 #include "read_data_mca.h"
+#include "replicate_mca.h"
 
 using namespace LAMMPS_NS;
 
@@ -64,6 +65,8 @@ const MCAStyles::Entry style_table[] = {
      nullptr, nullptr, &make_command<DeleteAtomsMCA>, nullptr, nullptr},
     {"command", MCACompat::reset_atom_ids_command, "reset_atom_ids keeping the MCA bond lists",
      nullptr, nullptr, &make_command<ResetAtomIDsMCA>, nullptr, nullptr},
+    {"command", "replicate", "replicate, also for atom_style mca (bonds across cells)",
+     nullptr, nullptr, &make_command<ReplicateMCA>, nullptr, nullptr},
     {nullptr, nullptr, nullptr, nullptr, nullptr, nullptr, nullptr, nullptr}};
 // clang-format on
 }    // namespace

@@ -84,6 +84,23 @@ foreach(np 1 2)
     set_tests_properties(cli.delete_atoms_${name}.np${np} PROPERTIES PROCESSORS ${np} TIMEOUT 120
                          WORKING_DIRECTORY ${CLI} LABELS "cli;np${np}" ENVIRONMENT "${MCA_TEST_ENV}")
   endforeach()
+  # replicate: LAMMPS's own command cannot create atom_style mca; ours copies the bond lists,
+  # bonds across periodic boundaries to the neighbouring copy
+  if(np EQUAL 1)
+    set(rep "2 2 1")
+  else()
+    set(rep "1 3 2")
+  endif()
+  add_test(NAME cli.replicate.np${np}
+           COMMAND ${CLI}/replicate.sh np${np} ${rep}
+                   ${MPIEXEC_EXECUTABLE} ${MCA_MPIEXEC_FLAGS} -np ${np} -- $<TARGET_FILE:lmp_mca>)
+  set_tests_properties(cli.replicate.np${np} PROPERTIES PROCESSORS ${np} TIMEOUT 120
+                       WORKING_DIRECTORY ${CLI} LABELS "cli;np${np}" ENVIRONMENT "${MCA_TEST_ENV}")
+  mca_add_cli_test(replicate_sphere ${np} 0 "^natoms 192$" -in replicate_sphere.in)
+  mca_add_cli_cases(replicate_args ${np} replicate.in
+      "rep|0 1 1|replicate: the number of copies along x must be >= 1, got 0"
+      "rep|2 2|replicate: expected nx ny nz, got 2 value[(]s[)]"
+      "rep|2 1 1 bond/periodic|replicate with atom_style mca: unknown keyword 'bond/periodic' [(]allowed: bbox[)]")
   # the lists as a whole, checked at the first init after read_data (or read_restart)
   mca_add_cli_test(data_bond_lists_agree ${np} 0 "^bond lists OK$"
                    -in check_bonds.in -var data data/bonded4.data)
