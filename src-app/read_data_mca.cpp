@@ -89,20 +89,59 @@ ReadDataMCA::Scan ReadDataMCA::scan(const std::string &file, int natoms_values, 
   if (!in) return result;    // LAMMPS's read_data reports unreadable files
 
   std::string line;
-  long long natoms = 0;
+  long long natoms = 0, nentries = 0;
   bool in_header = true;
+  auto is_number = [](const std::string &w) {
+    return !w.empty() && (isdigit(w[0]) || w[0] == '-' || w[0] == '+' || w[0] == '.');
+  };
   std::getline(in, line);    // title line
-  while (std::getline(in, line)) {
+  std::string pending;       // a line read ahead, to be looked at again
+  auto next_line = [&](std::string &out) {
+    if (pending.empty()) return bool(std::getline(in, out));
+    out.swap(pending);
+    pending.clear();
+    return true;
+  };
+  while (next_line(line)) {
     const std::string text = utils::trim(utils::trim_comment(line));
     if (text.empty()) continue;
     const std::string word = first_word(text);
     if (in_header) {
       if (utils::strmatch(text, "^\\d+\\s+atoms$")) natoms = std::stoll(word);
-      if (utils::strmatch(text, "^\\d+\\s+mca\\s+bonds$")) result.has_bonds = true;
-      if (!isdigit(word[0]) && word[0] != '-' && word[0] != '+' && word[0] != '.')
+      if (utils::strmatch(text, "^\\d+\\s+mca\\s+bonds$")) {
+        result.has_bonds = true;
+        nentries = std::stoll(word);
+      }
+      if (!is_number(word))
         in_header = false;
       else
         continue;
+    }
+    if (text == FixMCABonds::SECTION_KEYWORD ||
+        utils::strmatch(text, std::string("^") + FixMCABonds::SECTION_KEYWORD + "\\s")) {
+      // as many entry lines as the header announces (LAMMPS would read a further line as the
+      // next section's keyword: "Unknown identifier in data file")
+      long long count = 0;
+      std::getline(in, line);    // blank line after the section keyword
+      while (std::getline(in, line)) {
+        const std::string entry = utils::trim(utils::trim_comment(line));
+        if (entry.empty()) {
+          if (count > 0) break;
+          continue;
+        }
+        if (!is_number(first_word(entry))) {
+          pending = line;    // the next section's keyword
+          break;
+        }
+        count++;
+      }
+      if (count != nentries) {
+        result.problem = fmt::format("the header announces {} mca bonds, the {} section has {} "
+                                     "lines",
+                                     nentries, FixMCABonds::SECTION_KEYWORD, count);
+        return result;
+      }
+      continue;
     }
     if (word != "Atoms" && word != "Velocities") continue;
 
@@ -114,6 +153,12 @@ ReadDataMCA::Scan ReadDataMCA::scan(const std::string &file, int natoms_values, 
     int expected = -1;
     for (long long k = 1; k <= natoms && std::getline(in, line); k++) {
       const int n = int(utils::count_words(utils::trim_comment(line)));
+      if (n == 0 || !is_number(first_word(line))) {
+        result.problem = fmt::format("the header announces {} atoms, the {} section ends after "
+                                     "{} lines",
+                                     natoms, word, k - 1);
+        return result;
+      }
       bool ok = (n == nvalues) || (atoms && n == nvalues + 3);
       if (ok && expected < 0) expected = n;
       ok = ok && n == expected;
@@ -124,6 +169,18 @@ ReadDataMCA::Scan ReadDataMCA::scan(const std::string &file, int natoms_values, 
         return result;
       }
     }
+    // a line more than announced: LAMMPS would take it for the next section's keyword
+    while (std::getline(in, line)) {
+      const std::string next = utils::trim(utils::trim_comment(line));
+      if (next.empty()) continue;
+      if (is_number(first_word(next)))
+        result.problem = fmt::format("the header announces {} atoms, the {} section has more "
+                                     "lines ('{}')",
+                                     natoms, word, next);
+      pending = line;    // the next section's keyword
+      break;
+    }
+    if (!result.problem.empty()) return result;
   }
   return result;
 }

@@ -415,12 +415,36 @@ void FixLbeD3Q19::init()
   }
 }
 
+/* ----------------------------------------------------------------------
+   at every fluid step: the lattice belongs to the box and sub-domains it was laid out on;
+   shrink-wrapped boundaries (s, m), fix deform or fix balance change them during a run
+------------------------------------------------------------------------- */
+
+void FixLbeD3Q19::check_box()
+{
+  int changed = 0, changed_any = 0;
+  for (int d = 0; d < 3; d++)
+    if (domain->sublo[d] != sublo_seen[d] || domain->subhi[d] != subhi_seen[d]) changed = 1;
+  MPI_Allreduce(&changed, &changed_any, 1, MPI_INT, MPI_MAX, world);
+  if (!changed_any || box_warned) return;
+  const std::string message = fmt::format(
+      "fix lbe_d3q19: the box or its decomposition changed during the run (step {}; box now "
+      "{} {} {} to {} {} {}): the lattice keeps the box it was laid out on.  Shrink-wrapped "
+      "boundaries (s, m), fix deform and fix balance change the box or the sub-domains; use "
+      "boundary p or f on the fluid's box",
+      update->ntimestep, domain->boxlo[0], domain->boxlo[1], domain->boxlo[2], domain->boxhi[0],
+      domain->boxhi[1], domain->boxhi[2]);
+  if (!guard_warn) error->all(FLERR, message);
+  if (comm->me == 0) error->warning(FLERR, "{} (guard warn: the run goes on)", message);
+  box_warned = 1;
+}
+
 /* ---------------------------------------------------------------------- */
 
 void FixLbeD3Q19::setup(int /*vflag*/)
 {
   time_fluid = time_coupling = 0.0;
-  mach_warned = guard_warned = 0;
+  mach_warned = guard_warned = box_warned = 0;
   fluid_steps_at_setup = fluid_steps;
   if (coupling) coupling->check_setup();    // here: the neighbor cutoffs are set after init()
   update_totals();
@@ -467,6 +491,7 @@ void FixLbeD3Q19::evaluate_body_force()
 
 void FixLbeD3Q19::step()
 {
+  check_box();
   const double t0 = MPI_Wtime();
   evaluate_body_force();
   if (coupling) coupling->map(fluid_steps == fluid_steps_at_setup);

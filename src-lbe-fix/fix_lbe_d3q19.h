@@ -67,7 +67,8 @@ class FixLbeD3Q19 : public Fix {
   int global_cells[3];    // nodes per dimension
   int lo[3], n[3];        // first global node index and node count of this rank
   LbeUnits units;         // dx, fluid time step, rho0 and the conversions
-  double tau;             // BGK relaxation time (lattice units)
+  bool guard_warns() const { return guard_warn != 0; }    // guard warn: warnings, no errors
+  double tau;                                             // BGK relaxation time (lattice units)
 
   // fluid state of a local node (i, j, k in 0..n-1): density and half-step velocity u*
   // in physical units
@@ -77,6 +78,7 @@ class FixLbeD3Q19 : public Fix {
   void initialize(const std::function<void(const double *x, double &rho, double *u)> &field);
   // advance the fluid by one step (what post_force does every nevery steps)
   void step();
+  void check_box();
   // after each fluid step: the fluid finite and its lattice Mach number below mach_max
   void check_fluid();
 
@@ -110,6 +112,7 @@ class FixLbeD3Q19 : public Fix {
   int guard_warn = 0;         // guard warn: a warning instead (once per run)
   int mach_warned = 0;        // this run has warned about a Mach number above 0.1 sqrt(3)
   int guard_warned = 0;       // this run has warned about a non-finite or too fast fluid
+  int box_warned = 0;         // this run has warned about a changed box (guard warn)
   std::array<int, 6> wall;    // 1 if face (xlo, xhi, ylo, ...) is a wall
   std::array<std::array<double, 3>, 6> wall_u;    // wall velocities (physical)
   int stride[3], ncell;         // one halo layer per side; x rows padded to whole cache lines

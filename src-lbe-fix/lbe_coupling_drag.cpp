@@ -139,8 +139,12 @@ void LbeCouplingDrag::porosity()
     }
   }
   eps_node.resize(nodes);
-  for (size_t node = 0; node < nodes; node++)
-    eps_node[node] = std::max(1.0 - solid[node] / cell_volume, 0.0);
+  min_raw_porosity = 1.0;
+  for (size_t node = 0; node < nodes; node++) {
+    const double eps = 1.0 - solid[node] / cell_volume;
+    min_raw_porosity = std::min(min_raw_porosity, eps);
+    eps_node[node] = std::max(eps, 0.0);
+  }
 }
 
 // eps, u* and grad rho at each automaton: partial sums over this rank's nodes, then to the
@@ -249,8 +253,9 @@ void LbeCouplingDrag::node_drag_inputs()
    the drag law at its porosity (in dense beds Ergun's C is ~15 x Stokes's)
 ------------------------------------------------------------------------- */
 
-void LbeCouplingDrag::check_response() const
+void LbeCouplingDrag::check_response()
 {
+  check_cell_filling();
   double shortest = 1e300;
   for (int i = 0; i < atom->nlocal; i++)
     if ((atom->mask[i] & fix.groupbit) && atom->rmass && cv[i] > 0.0)
@@ -264,6 +269,29 @@ void LbeCouplingDrag::check_response() const
                    "unstable; use a smaller nevery, or a tau closer to 1/2 (C V_p dt_f / m scales "
                    "as tau - 1/2)",
                    global_shortest, fix.units.dt);
+}
+
+/* ----------------------------------------------------------------------
+   first fluid step of a run: the automata are points smaller than a lattice cell; automata of
+   several dx spread more solid volume onto a node than its cell holds (porosity < 0, set to 0)
+------------------------------------------------------------------------- */
+
+void LbeCouplingDrag::check_cell_filling()
+{
+  double lowest = 0.0, largest = 0.0, largest_local = 0.0;
+  MPI_Allreduce(&min_raw_porosity, &lowest, 1, MPI_DOUBLE, MPI_MIN, world);
+  if (lowest >= 0.0) return;
+  for (int i = 0; i < atom->nlocal; i++)
+    if (atom->mask[i] & fix.groupbit) largest_local = std::max(largest_local, atom->radius[i]);
+  MPI_Allreduce(&largest_local, &largest, 1, MPI_DOUBLE, MPI_MAX, world);
+  const std::string message = fmt::format(
+      "fix lbe_d3q19 couple drag: the automata spread more solid volume onto a fluid node than "
+      "its cell holds (porosity {:.3g}, taken as 0; largest automaton diameter {:.3g} dx).  The "
+      "drag coupling treats automata as smaller than a lattice cell: use dx >= the automaton "
+      "diameter, or couple psm for automata that span several nodes",
+      lowest, 2.0 * largest / fix.units.dx);
+  if (!fix.guard_warns()) error->all(FLERR, message);
+  if (comm->me == 0) error->warning(FLERR, "{} (guard warn: the run goes on)", message);
 }
 
 /* ---------------------------------------------------------------------- */

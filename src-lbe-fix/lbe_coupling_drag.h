@@ -84,7 +84,9 @@ class LbeCouplingDrag : public LbeCoupling {
   void interpolate();
   void drag_coefficients(bool first);
   void node_drag_inputs();
-  void check_response() const;
+  void check_response();
+  void check_cell_filling();
+  double min_raw_porosity = 1.0;    // this rank's lowest node porosity before the clamp at 0
 };
 
 }    // namespace LAMMPS_NS

@@ -67,7 +67,7 @@ void MCABonds::command(int narg, char **arg)
   if (!domain->box_exist) error->all(FLERR, "mca_bonds: simulation box must be defined first");
   avec = dynamic_cast<AtomVecMCA *>(atom->avec);
   if (!avec) error->all(FLERR, "mca_bonds requires atom_style mca");
-  auto *pair = dynamic_cast<PairMCA *>(force->pair);
+  pair = dynamic_cast<PairMCA *>(force->pair);
   if (!pair) error->all(FLERR, "mca_bonds requires pair_style mca (it sets eps_max and cutoffs)");
 
   const std::string mode = arg[0];
@@ -114,6 +114,7 @@ void MCABonds::command(int narg, char **arg)
 
   bigint total = 0;
   MPI_Allreduce(&nchanged, &total, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  if (mode == "create") warn_overlapping_bonds();
   if (comm->me == 0)
     utils::logmesg(lmp, "mca_bonds {}: {} bonds {}\n", mode, total / 2,
                    mode == "create" ? "created" : "broken");
@@ -159,7 +160,7 @@ int MCABonds::create_entry(int i, int j)
   double **x = atom->x;
   const double dx = x[j][0] - x[i][0], dy = x[j][1] - x[i][1], dz = x[j][2] - x[i][2];
   const double r = sqrt(dx * dx + dy * dy + dz * dz), radsum = atom->radius[i] + atom->radius[j];
-  if (r > radsum * (1.0 + tol)) return 0;
+  if (r > radsum * (1.0 + tol) * (1.0 + TOUCH_ROUNDOFF)) return 0;
   const int mi = (m >= 0) ? m : avec->add_entry(i, tag[j], 0, 0.0);
   if (mi < 0)
     error->one(FLERR,
@@ -167,7 +168,34 @@ int MCABonds::create_entry(int i, int j)
                "= {} entries; use a larger maxbond",
                tag[i], avec->maxbond());
   avec->entry(i, mi).create_bond(r0_current ? r : radsum);
+  const double eps_max = pair->coeffs(atom->type[i], atom->type[j]).eps_max;
+  if (r0_current && radsum - r > eps_max * r) {
+    noverlapping++;
+    max_overlap = MAX(max_overlap, (radsum - r) / radsum);
+  }
   return 1;
+}
+
+/* ----------------------------------------------------------------------
+   r0 current keeps an overlap as the bond's rest length; when such a bond breaks, the contact
+   law pushes its automata apart with the whole overlap - far more energy than the bond held
+   at its breaking strain
+------------------------------------------------------------------------- */
+
+void MCABonds::warn_overlapping_bonds()
+{
+  bigint n = 0;
+  double worst = 0.0;
+  MPI_Allreduce(&noverlapping, &n, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  MPI_Allreduce(&max_overlap, &worst, 1, MPI_DOUBLE, MPI_MAX, world);
+  if (n == 0 || comm->me != 0) return;
+  error->warning(FLERR,
+                 "mca_bonds create: {} bonds join automata that overlap by more than the bond's "
+                 "breaking elongation eps_max r0 (largest overlap {:.3g} % of R_i + R_j).  With "
+                 "r0 current the overlap is the bond's rest length, and when such a bond breaks "
+                 "the contact law releases it: the automata fly apart.  Relax the packing "
+                 "first or use r0 contact",
+                 n / 2, 100.0 * worst);
 }
 
 // owned automaton i's side of a bond i-j, broken; returns 1 if it was bonded

@@ -178,12 +178,55 @@ void PairMCA::check_time_step()
   double rate2_all = 0.0;
   MPI_Allreduce(&rate2, &rate2_all, 1, MPI_DOUBLE, MPI_MAX, world);
   if (rate2_all <= 0.0) return;
-  const double dt_max = 0.1 * 2.0 * MathConst::MY_PI / sqrt(rate2_all);
-  if (update->dt > dt_max && comm->me == 0)
+  const double w_max = sqrt(rate2_all), dt_accurate = 0.1 * 2.0 * MathConst::MY_PI / w_max;
+  dt_stable = 2.0 / w_max;    // explicit (velocity Verlet) integration of w_max diverges above
+  const double dt = update->dt;
+  if (dt > dt_stable && !guard_warn)
+    error->all(FLERR,
+               "pair_style mca: timestep {} at step {} exceeds the stability limit {:.4g} = 2 / "
+               "w_max of the stiffest automaton (w_max^2 = {:.4g}; 0.1 * 2 pi / w_max = {:.4g} "
+               "is accurate): the bonded automata would blow up.  Use a smaller timestep, or "
+               "pair_style mca guard warn to run on",
+               dt, update->ntimestep, dt_stable, rate2_all, dt_accurate);
+  if (dt > dt_accurate && !dt_warned && comm->me == 0) {
     error->warning(FLERR,
                    "pair_style mca: timestep {} exceeds {:.4g} = 0.1 * 2 pi / w_max of the "
-                   "stiffest automaton (w_max^2 = {:.4g})",
-                   update->dt, dt_max, rate2_all);
+                   "stiffest automaton (w_max^2 = {:.4g}){}",
+                   dt, dt_accurate, rate2_all,
+                   dt > dt_stable ? fmt::format(" and its stability limit 2 / w_max = {:.4g} "
+                                                "(guard warn)",
+                                                dt_stable)
+                                  : "");
+  }
+  if (dt > dt_accurate) dt_warned = true;
+}
+
+/* ----------------------------------------------------------------------
+   after the forces: a non-finite force or torque on an owned automaton means the run has
+   blown up (or was given non-finite positions or velocities); stop it here, naming the atom,
+   rather than let LAMMPS report "Non-numeric atom coords" steps later
+------------------------------------------------------------------------- */
+
+void PairMCA::check_finite_forces()
+{
+  const double *const *f = atom->f, *const *torque = atom->torque;
+  for (int i = 0; i < atom->nlocal; i++) {
+    const double sum = f[i][0] + f[i][1] + f[i][2] + torque[i][0] + torque[i][1] + torque[i][2];
+    if (std::isfinite(sum)) continue;
+    const std::string what = fmt::format(
+        "pair_style mca: non-finite force or torque on atom {} at step {} (force {} {} {}, "
+        "torque {} {} {}, velocity {} {} {}, angular velocity {} {} {}): the run has blown up",
+        atom->tag[i], update->ntimestep, f[i][0], f[i][1], f[i][2], torque[i][0], torque[i][1],
+        torque[i][2], atom->v[i][0], atom->v[i][1], atom->v[i][2], atom->omega[i][0],
+        atom->omega[i][1], atom->omega[i][2]);
+    const std::string hint = dt_stable > 0.0 ? fmt::format(" (timestep {}, stability limit {:.4g})",
+                                                           update->dt, dt_stable)
+                                             : "";
+    if (!guard_warn) error->one(FLERR, "{}{}", what, hint);
+    if (!blowup_warned) error->warning(FLERR, "{}{}; guard warn: the run goes on", what, hint);
+    blowup_warned = true;
+    return;
+  }
 }
 
 /* ---------------------------------------------------------------------- */
@@ -227,7 +270,10 @@ template <typename Visit> void PairMCA::for_each_neighbor_pair(Visit &&visit)
 void PairMCA::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
-  if (update->setupflag) check_time_step();
+  if (update->setupflag) dt_warned = blowup_warned = false;    // each guard warns once per run
+  // the stable step shrinks where automata gain bonds or dt grows (fix dt/reset): checked at
+  // every neighbor list build (the same step on every rank)
+  if (update->setupflag || neighbor->ago == 0) check_time_step();
   grow_peratom();
   avec = dynamic_cast<AtomVecMCA *>(atom->avec);
   if (neighbor->ago == 0) link_entries();
@@ -241,6 +287,7 @@ void PairMCA::compute(int eflag, int vflag)
   // shear histories, so a run split by a restart integrates them exactly like an unsplit one
   compute_forces(eflag, update->setupflag ? 0.0 : update->dt);
   mirrors_stale = true;
+  check_finite_forces();
   if (fail_by_stress) break_by_stress();
 }
 
@@ -361,8 +408,9 @@ void PairMCA::report_unseen_bond()
         }
         error->one(FLERR,
                    "pair_style mca: bonded partner {} of atom {} (distance {}) is not in the "
-                   "neighbor list (bond cutoff {:.6g}); increase the neighbor skin or check the "
-                   "bond data",
+                   "neighbor list (bond cutoff {:.6g}): it moved farther than the neighbor skin "
+                   "since the last list build.  Increase the skin, check the bond data, or look "
+                   "for a run that blew up (time step)",
                    e.partner, atom->tag[i], r >= 0.0 ? fmt::format("{:.6g}", r) : "unknown",
                    max_bond_cut);
       }

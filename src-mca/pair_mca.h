@@ -15,6 +15,8 @@ PairStyle(mca,PairMCA);
 #include "mca_force_terms.h"
 #include "pair.h"
 
+#include <string>
+
 #include <vector>
 
 namespace LAMMPS_NS {
@@ -89,7 +91,10 @@ class PairMCA : public Pair {
   static void mirror_pair_histories(class Force *force);
 
  protected:
-  int rebond;               // 1 = broken bonds re-form when pressed back to r <= r0
+  int rebond;                // 1 = broken bonds re-form when pressed back to r <= r0
+  int guard_warn = 0;        // pair_style mca guard warn: the guards warn instead of stopping
+  double dt_stable = 0.0;    // 2 / w_max of the last time-step check (0: none)
+  bool dt_warned = false, blowup_warned = false;    // this run has warned
   double solid_fraction;    // V_i = (4/3) pi R_i^3 / solid_fraction in the stress
   Coeffs **param;
   int **given;    // 1 = coefficients given explicitly for this type pair
@@ -174,7 +179,11 @@ class PairMCA : public Pair {
                       PairForce &out) const;
   void set_coeffs(int ilo, int ihi, int jlo, int jhi, const Coeffs &c);
   void read_material_file(int narg, char **arg);
+  void check_material_units(const std::string &text, const char *name);
+  Coeffs mixed_coeffs(int i, int j) const;    // mixing rule of two types' own coefficients
   void check_time_step();
+  void check_finite_forces();
+  int settings_choice(int iarg, int narg, char **arg, const char *first, const char *second);
   void check_bonds_seen();
 };
 

@@ -12,6 +12,7 @@
 #include "mca_input.h"
 #include "memory.h"
 #include "tokenizer.h"
+#include "update.h"
 #include "utils.h"
 
 #include <cmath>
@@ -163,12 +164,25 @@ void parse_coeffs(const std::vector<std::string> &words, size_t first, PairMCA::
 }    // namespace
 
 /* ----------------------------------------------------------------------
-   pair_style mca [rebond no|yes] [solid_fraction F]
+   pair_style mca [rebond no|yes] [solid_fraction F] [guard error|warn]
 ------------------------------------------------------------------------- */
+
+// one of two words as the value of pair_style keyword arg[iarg]: 0 for first, 1 for second
+int PairMCA::settings_choice(int iarg, int narg, char **arg, const char *first, const char *second)
+{
+  if (iarg + 2 > narg)
+    error->all(FLERR, "pair_style mca: keyword {} needs {} or {}", arg[iarg], first, second);
+  if (strcmp(arg[iarg + 1], first) == 0) return 0;
+  if (strcmp(arg[iarg + 1], second) == 0) return 1;
+  error->all(FLERR, "pair_style mca: {} must be {} or {}, got {}", arg[iarg], first, second,
+             arg[iarg + 1]);
+  return 0;
+}
 
 void PairMCA::settings(int narg, char **arg)
 {
   rebond = 0;
+  guard_warn = 0;
   solid_fraction = DEFAULT_SOLID_FRACTION;
   int iarg = 0;
   while (iarg < narg) {
@@ -184,18 +198,15 @@ void PairMCA::settings(int narg, char **arg)
       continue;
     }
     if (strcmp(arg[iarg], "rebond") == 0) {
-      if (iarg + 2 > narg) error->all(FLERR, "pair_style mca: keyword rebond needs yes or no");
-      if (strcmp(arg[iarg + 1], "yes") == 0)
-        rebond = 1;
-      else if (strcmp(arg[iarg + 1], "no") == 0)
-        rebond = 0;
-      else
-        error->all(FLERR, "pair_style mca: rebond must be yes or no, got {}", arg[iarg + 1]);
-      iarg += 2;
+      rebond = settings_choice(iarg, narg, arg, "no", "yes");
+    } else if (strcmp(arg[iarg], "guard") == 0) {
+      guard_warn = settings_choice(iarg, narg, arg, "error", "warn");
     } else {
-      error->all(FLERR, "pair_style mca: unknown keyword '{}' (allowed: rebond solid_fraction)",
+      error->all(FLERR,
+                 "pair_style mca: unknown keyword '{}' (allowed: rebond solid_fraction guard)",
                  arg[iarg]);
     }
+    iarg += 2;
   }
 }
 
@@ -226,12 +237,15 @@ void PairMCA::coeff(int narg, char **arg)
   int count = 0;
   for (int i = ilo; i <= ihi; i++)
     for (int j = MAX(jlo, i); j <= jhi; j++) {
-      if (!given[i][j] && !complete)
+      // a pair mixed from its two types (material file, pair_coeff I I and J J) takes its
+      // mixed coefficients as the start: they are fixed from now on
+      const bool mixable = i != j && given[i][i] && given[j][j];
+      if (!given[i][j] && !complete && !mixable)
         error->all(FLERR,
                    "pair_coeff mca: types {} {} have no coefficients yet: missing required "
                    "keyword {}",
                    i, j, updates_have(updates, "k") ? "eps_max" : "k");
-      Coeffs c = given[i][j] ? param[i][j] : Coeffs{};
+      Coeffs c = given[i][j] ? param[i][j] : mixable ? mixed_coeffs(i, j) : Coeffs{};
       apply_updates(updates, c);
       check_failure(c, fmt::format("pair_coeff mca {} {}", i, j), lmp);
       set_coeffs(i, i, j, j, c);
@@ -259,10 +273,35 @@ void PairMCA::set_coeffs(int ilo, int ihi, int jlo, int jhi, const Coeffs &c)
    file lines:  material NAME key value ...    and    mix NAME1 NAME2 key value ...
 ------------------------------------------------------------------------- */
 
+/* ----------------------------------------------------------------------
+   "UNITS: style" in the first line of a material file (LAMMPS's tag of potential files) must
+   name the units of the input; a file without the tag is taken as it is
+------------------------------------------------------------------------- */
+
+void PairMCA::check_material_units(const std::string &text, const char *name)
+{
+  const std::string first = text.substr(0, text.find('\n'));
+  const auto words = utils::split_words(first);
+  for (size_t w = 0; w + 1 < words.size(); w++) {
+    if (words[w] != "UNITS:") continue;
+    if (words[w + 1] != update->unit_style)
+      error->all(FLERR,
+                 "pair_coeff mca file {}: its values are in units {} (the UNITS: tag of its "
+                 "first line), this input uses units {}.  Use units {} or a file in units {}",
+                 name, words[w + 1], update->unit_style, words[w + 1], update->unit_style);
+    return;
+  }
+}
+
 void PairMCA::read_material_file(int narg, char **arg)
 {
   if (strcmp(arg[0], "*") != 0 || strcmp(arg[1], "*") != 0)
     error->all(FLERR, "pair_coeff mca file: type arguments must be '* *'");
+  if (narg < 4)
+    error->all(FLERR,
+               "pair_coeff mca file: expected 'pair_coeff * * file FILE MAT1 ... MAT{}' "
+               "(a file name, then one material name or NULL per atom type)",
+               atom->ntypes);
   if (narg != 4 + atom->ntypes)
     error->all(FLERR,
                "pair_coeff mca file: expected one material name (or NULL) per atom type "
@@ -286,8 +325,11 @@ void PairMCA::read_material_file(int narg, char **arg)
   text.resize(length);
   MPI_Bcast(&text[0], length, MPI_CHAR, 0, world);
 
+  check_material_units(text, arg[3]);
   std::map<std::string, Coeffs> materials;
   std::map<std::pair<std::string, std::string>, Coeffs> mixes;
+  std::map<std::string, int> material_line;
+  std::map<std::pair<std::string, std::string>, int> mix_line;
   int lineno = 0;
   for (const std::string &raw : Tokenizer(text, "\n").as_vector()) {
     lineno++;
@@ -303,9 +345,17 @@ void PairMCA::read_material_file(int narg, char **arg)
           forces.push_back(words[w]);
           if (w + 1 < words.size()) forces.push_back(words[w + 1]);
         }
+      if (material_line.count(words[1]))
+        error->all(FLERR, "{}: material '{}' is defined again (first on line {})", where, words[1],
+                   material_line[words[1]]);
+      material_line[words[1]] = lineno;
       parse_coeffs(forces, 0, c, where, lmp);
       materials[words[1]] = c;
     } else if (words[0] == "mix" && words.size() >= 3) {
+      if (mix_line.count({words[1], words[2]}))
+        error->all(FLERR, "{}: mix {} {} is defined again (first on line {})", where, words[1],
+                   words[2], mix_line[{words[1], words[2]}]);
+      mix_line[{words[1], words[2]}] = mix_line[{words[2], words[1]}] = lineno;
       parse_coeffs(words, 3, c, where, lmp);
       mixes[{words[1], words[2]}] = c;
       mixes[{words[2], words[1]}] = c;
@@ -348,6 +398,34 @@ void PairMCA::read_material_file(int narg, char **arg)
    the smaller eps_max; cutoff covers contacts (radius sum) and the longest bond of the types
 ------------------------------------------------------------------------- */
 
+PairMCA::Coeffs PairMCA::mixed_coeffs(int i, int j) const
+{
+  const Coeffs &a = param[i][i], &b = param[j][j];
+  Coeffs c = a;
+  c.k = sqrt(a.k * b.k);
+  c.eps_max = MIN(a.eps_max, b.eps_max);
+  c.chi = sqrt(a.chi * b.chi);
+  c.eta = sqrt(a.eta * b.eta);
+  c.g = sqrt(a.g * b.g);
+  c.mu = sqrt(a.mu * b.mu);
+  c.eta_n = sqrt(a.eta_n * b.eta_n);
+  // strengths: the weaker material's, with the same criterion on both sides
+  if (a.failure != b.failure)
+    error->all(FLERR,
+               "pair_coeff mca: types {} and {} break by different criteria ({} and {}): give "
+               "pair_coeff {} {} (or a mix line) explicitly",
+               i, j, failure_names[int(a.failure)], failure_names[int(b.failure)], i, j);
+  c.failure = a.failure;
+  c.sigma_t = MIN(a.sigma_t, b.sigma_t);
+  c.cohesion = MIN(a.cohesion, b.cohesion);
+  c.phi = MIN(a.phi, b.phi);
+  c.sigma_c = MIN(a.sigma_c, b.sigma_c);
+  c.bend = sqrt(a.bend * b.bend);
+  c.twist = sqrt(a.twist * b.twist);
+  c.mu_r = sqrt(a.mu_r * b.mu_r);
+  return c;
+}
+
 double PairMCA::init_one(int i, int j)
 {
   if (!given[i][j]) {
@@ -356,28 +434,7 @@ double PairMCA::init_one(int i, int j)
                  "pair_coeff mca: coefficients for types {} {} not set (neither given "
                  "nor mixable from {} {} and {} {})",
                  i, j, i, i, j, j);
-    const Coeffs &a = param[i][i], &b = param[j][j];
-    param[i][j].k = sqrt(a.k * b.k);
-    param[i][j].eps_max = MIN(a.eps_max, b.eps_max);
-    param[i][j].chi = sqrt(a.chi * b.chi);
-    param[i][j].eta = sqrt(a.eta * b.eta);
-    param[i][j].g = sqrt(a.g * b.g);
-    param[i][j].mu = sqrt(a.mu * b.mu);
-    param[i][j].eta_n = sqrt(a.eta_n * b.eta_n);
-    // strengths: the weaker material's, with the same criterion on both sides
-    if (a.failure != b.failure)
-      error->all(FLERR,
-                 "pair_coeff mca: types {} and {} break by different criteria ({} and {}): give "
-                 "pair_coeff {} {} (or a mix line) explicitly",
-                 i, j, failure_names[int(a.failure)], failure_names[int(b.failure)], i, j);
-    param[i][j].failure = a.failure;
-    param[i][j].sigma_t = MIN(a.sigma_t, b.sigma_t);
-    param[i][j].cohesion = MIN(a.cohesion, b.cohesion);
-    param[i][j].phi = MIN(a.phi, b.phi);
-    param[i][j].sigma_c = MIN(a.sigma_c, b.sigma_c);
-    param[i][j].bend = sqrt(a.bend * b.bend);
-    param[i][j].twist = sqrt(a.twist * b.twist);
-    param[i][j].mu_r = sqrt(a.mu_r * b.mu_r);
+    param[i][j] = mixed_coeffs(i, j);
   }
   param[j][i] = param[i][j];
   const double phi = param[i][j].phi * MCA::PI / 180.0;
@@ -400,6 +457,7 @@ void PairMCA::write_restart_settings(FILE *fp)
 {
   fwrite(&rebond, sizeof(int), 1, fp);
   fwrite(&solid_fraction, sizeof(double), 1, fp);
+  fwrite(&guard_warn, sizeof(int), 1, fp);
 }
 
 void PairMCA::read_restart_settings(FILE *fp)
@@ -407,8 +465,10 @@ void PairMCA::read_restart_settings(FILE *fp)
   if (comm->me == 0) {
     utils::sfread(FLERR, &rebond, sizeof(int), 1, fp, nullptr, error);
     utils::sfread(FLERR, &solid_fraction, sizeof(double), 1, fp, nullptr, error);
+    utils::sfread(FLERR, &guard_warn, sizeof(int), 1, fp, nullptr, error);
   }
   MPI_Bcast(&rebond, 1, MPI_INT, 0, world);
+  MPI_Bcast(&guard_warn, 1, MPI_INT, 0, world);
   MPI_Bcast(&solid_fraction, 1, MPI_DOUBLE, 0, world);
 }
 

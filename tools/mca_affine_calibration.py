@@ -62,8 +62,8 @@ def coefficients(E, nu, sigma_t, bulk_density, diameter=DIAMETER):
 
 def main(out):
     lines = [
-        "# lammps-mca material file (pair_coeff * * file soil.mca MAT ...), SI units:",
-        "#   k [N/m], eps_max [-], chi [Pa], eta [N s], g [N], mu [-], eta_n [N s/m],",
+        "# lammps-mca material file (pair_coeff * * file soil.mca MAT ...)   UNITS: si",
+        "#   SI: k [N/m], eps_max [-], chi [Pa], eta [N s], g [N], mu [-], eta_n [N s/m],",
         "#   density [kg/m^3] and diameter [m] of one automaton (informational; set them with 'set').",
         "# Written by tools/mca_affine_calibration.py: the AFFINE ESTIMATE of doc/mca_theory.rst for",
         f"#   a packing with volume fraction {PHI}, {Z:g} bonds per automaton, d = {DIAMETER} m,",

@@ -282,8 +282,8 @@ def cohesionless_lines(args, name, targets, note):
 
 def header(args):
     return [
-        "# lammps-mca material file (pair_coeff * * file FILE MAT ...), SI units:",
-        "#   k [N/m], eps_max [-], chi [Pa], eta [N s], g [N], mu [-], eta_n [N s/m],",
+        "# lammps-mca material file (pair_coeff * * file FILE MAT ...)   UNITS: si",
+        "#   SI: k [N/m], eps_max [-], chi [Pa], eta [N s], g [N], mu [-], eta_n [N s/m],",
         "#   density [kg/m^3] and diameter [m] of one automaton (informational; set them with 'set').",
         "# Written by tools/mca_calibrate.py.  E and nu from PERIODIC BULK CELLS (tools/virtual/in.bulk):",
         f"#   uniaxial strain along x, y, z in turn to {BULK_STRAIN:g} eps_max, the Lame constants averaged;",

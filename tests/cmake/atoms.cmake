@@ -51,6 +51,12 @@ foreach(np 1 2)
                    -in read_bonds.in -var data data/bad_bond_atom.data)
   mca_add_cli_test(data_bond_duplicate ${np} 1 "${E}read_data: atom 2 lists the same MCA bond partner twice"
                    -in read_bonds.in -var data data/bad_bond_duplicate.data)
+  # header counts against the sections (LAMMPS: "Unknown identifier in data file")
+  mca_add_cli_cases(data_counts ${np} read_bonds.in
+      "data|data/bad_bond_count_small.data|read_data data/bad_bond_count_small.data: the header announces 4 mca bonds, the MCA Bonds section has 6 lines"
+      "data|data/bad_bond_count_large.data|the header announces 8 mca bonds, the MCA Bonds section has 6 lines"
+      "data|data/bad_atom_count_small.data|the header announces 3 atoms, the Atoms section has more lines [(]'4 1 1.0 1.0 4.0 5.0 5.0'[)]"
+      "data|data/bad_atom_count_large.data|the header announces 5 atoms, the Atoms section ends after 4 lines")
   # numbers: finite (LAMMPS 2021 reads 1e999 as infinity, 2025 refuses it), numeric
   set(OOR "Floating point number 1e999 in input script or data file is out of range")
   set(NOT_FLOAT "Not a valid floating-point number")

@@ -44,6 +44,10 @@ foreach(np 1 2)
       "comm|vel yes cutoff 1.5|ghost cutoff 1.5 is less than the largest radius [+] dx/2 [+] skin/2 = 1.65")
   mca_add_cli_test(lbe_psm_ok ${np} 0 "^lbe psm case OK$" -in lbe_psm_case.in)
   mca_add_cli_test(lbe_drag_ok ${np} 0 "^lbe psm case OK$" -in lbe_psm_case.in -var mode drag)
+  # drag coupling: an automaton of 3 dx puts 1.77 cells of solid onto each of its 8 nodes
+  mca_add_cli_test(lbe_drag_overfilled ${np} 1
+                   "${E}fix lbe_d3q19 couple drag: the automata spread more solid volume onto a fluid node than its cell holds [(]porosity -0.767, taken as 0. largest automaton diameter 3 dx[)]"
+                   -in lbe_psm_case.in -var mode drag -var diam 3.0)
   mca_add_cli_test(lbe_drag_response ${np} 0
                    "WARNING: fix lbe_d3q19 couple drag: automaton response time m / [(]C V_p[)] = 0.13"
                    -in lbe_psm_case.in -var mode drag -var diam 0.5)
@@ -88,3 +92,15 @@ add_test(NAME example.channel
          COMMAND sh -c "MCA_PLOT_ARGS='--check 1e-10' ${CMAKE_SOURCE_DIR}/examples/channel/run.sh $<TARGET_FILE:lmp_mca> -log none -screen none")
 set_tests_properties(example.channel PROPERTIES LABELS "example" TIMEOUT 300
                      WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} ENVIRONMENT "${MCA_TEST_ENV}")
+mca_add_cli_test(lbe_drag_overfilled_warn 1 0
+                 "^WARNING: fix lbe_d3q19 couple drag: the automata spread more solid volume .*[(]guard warn: the run goes on[)]"
+                 -in lbe_psm_case.in -var mode drag -var diam 3.0 -var extra "guard warn")
+# the box grows during the run (boundary m): the lattice no longer fits it
+foreach(np 1 2)
+  mca_add_cli_test(lbe_box_change ${np} 1
+                   "${E}fix lbe_d3q19: the box or its decomposition changed during the run [(]step 1. box now 0 0 0 to 8 8 8.0008[)]"
+                   -in lbe_box_change.in)
+endforeach()
+mca_add_cli_test(lbe_box_change_warn 1 0
+                 "^WARNING: fix lbe_d3q19: the box or its decomposition changed during the run .*[(]guard warn: the run goes on[)]"
+                 -in lbe_box_change.in -var guard warn)
