@@ -12,6 +12,7 @@
 #include "error.h"
 #include "fix.h"
 #include "irregular.h"
+#include "mca_input.h"
 #include "memory.h"
 #include "modify.h"
 #include "replicate.h"
@@ -88,7 +89,7 @@ void ReplicateMCA::parse(int narg, char **arg)
       error->all(FLERR, "replicate with atom_style mca: unknown keyword '{}' (allowed: bbox)",
                  arg[iarg]);
   for (int d = 0; d < 3; d++) {
-    nrep[d] = utils::inumeric(FLERR, arg[d], false, lmp);
+    nrep[d] = MCAInput::integer(FLERR, fmt::format("replicate: n{}", "xyz"[d]), arg[d], lmp);
     if (nrep[d] < 1)
       error->all(FLERR, "replicate: the number of copies along {} must be >= 1, got {}", "xyz"[d],
                  arg[d]);
@@ -246,6 +247,7 @@ void ReplicateMCA::grow_box_and_migrate()
   for (int d = 0; d < 3; d++) domain->boxhi[d] = domain->boxlo[d] + nrep[d] * domain->prd[d];
   domain->set_initial_box();
   domain->set_global_box();
+  comm->set_proc_grid();    // the processor grid of the new box's shape, as LAMMPS's replicate
   domain->set_local_box();
   for (int i = 0; i < atom->nlocal; i++) domain->remap(atom->x[i], atom->image[i]);
   domain->reset_box();

@@ -163,7 +163,7 @@ int FixLbeD3Q19::parse_fluid_keyword(int iarg, int narg, char **arg)
   }
   if (kw == "nevery") {
     if (iarg + 1 >= narg) error->all(FLERR, "fix lbe_d3q19: keyword nevery needs a value");
-    nevery = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
+    nevery = MCAInput::integer(FLERR, "fix lbe_d3q19: nevery", arg[iarg + 1], lmp);
     if (nevery < 1) error->all(FLERR, "fix lbe_d3q19: nevery must be >= 1, got {}", nevery);
     return 2;
   }
@@ -236,9 +236,10 @@ int FixLbeD3Q19::parse_coupling_keyword(int iarg, int narg, char **arg)
   }
   if (kw == "subcells") {
     if (iarg + 1 >= narg) error->all(FLERR, "fix lbe_d3q19: keyword subcells needs a value");
-    psm_subcells = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
+    psm_subcells = MCAInput::integer(FLERR, "fix lbe_d3q19: subcells", arg[iarg + 1], lmp);
     if (psm_subcells < 1 || psm_subcells > 32)
       error->all(FLERR, "fix lbe_d3q19: subcells must be between 1 and 32, got {}", psm_subcells);
+    psm_only_keyword = "subcells";
     return 2;
   }
   return 0;
@@ -249,7 +250,7 @@ int FixLbeD3Q19::parse_output_keyword(int iarg, int narg, char **arg)
 {
   if (strcmp(arg[iarg], "vtk") != 0) return 0;
   if (iarg + 2 >= narg) error->all(FLERR, "fix lbe_d3q19: keyword vtk needs N and PREFIX");
-  vtk_every = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
+  vtk_every = MCAInput::integer(FLERR, "fix lbe_d3q19: vtk N", arg[iarg + 1], lmp);
   if (vtk_every < 1) error->all(FLERR, "fix lbe_d3q19: vtk N must be >= 1, got {}", vtk_every);
   vtk_prefix = arg[iarg + 2];
   return 3;
@@ -266,6 +267,11 @@ void FixLbeD3Q19::check_arguments()
                "pressure on the automata's surfaces and moves the fluid out of the cells they "
                "enter)",
                drag_only_keyword);
+  if (!psm_only_keyword.empty() && couple_mode != "psm")
+    error->all(FLERR,
+               "fix lbe_d3q19: keyword {} applies to couple psm only (the sub-cells of the solid "
+               "fraction of resolved automata)",
+               psm_only_keyword);
   for (int d = 0; d < 3; d++)
     if (!domain->periodicity[d] && !(wall[2 * d] && wall[2 * d + 1]))
       error->all(FLERR, "fix lbe_d3q19: dimension {} is not periodic: name walls {} and {}",

@@ -129,6 +129,7 @@ class FixLbeD3Q19 : public Fix {
   int drag_pressure = 1;    // couple drag: pressure-gradient force -V_p grad p on automata
   int drag_displace = 0;    // couple drag: fluid volume displaced by the automata (-d eps/dt)
   std::string drag_only_keyword;    // pressure or displace given (couple drag only)
+  std::string psm_only_keyword;     // a psm-only keyword given (for the check)
   std::unique_ptr<LbeCoupling> coupling;
   int hydro_rows = 0;    // rows of hydro allocated
 

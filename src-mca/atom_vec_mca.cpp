@@ -17,7 +17,9 @@
 #include "fix_mca_bonds.h"
 #include "force.h"
 #include "modify.h"
+#include "math_const.h"
 #include "mca_compat.h"
+#include "mca_input.h"
 #include "memory.h"
 #include "pair_mca.h"
 #include "utils.h"
@@ -95,7 +97,7 @@ void AtomVecMCA::process_args(int narg, char **arg)
   while (iarg < narg) {
     if (strcmp(arg[iarg], "maxbond") == 0) {
       if (iarg + 2 > narg) error->all(FLERR, "atom_style mca: keyword maxbond needs a value");
-      bond_capacity = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
+      bond_capacity = MCAInput::integer(FLERR, "atom_style mca: maxbond", arg[iarg + 1], lmp);
       if (bond_capacity < 1 || bond_capacity > MAX_MAXBOND)
         error->all(FLERR, "atom_style mca: maxbond must be between 1 and {}, got {}", MAX_MAXBOND,
                    arg[iarg + 1]);
@@ -177,6 +179,35 @@ void AtomVecMCA::data_atom_post(int ilocal)
                "numbers (got radius {}, mass {})",
                atom->tag[ilocal], atom->radius[ilocal], atom->rmass[ilocal]);
   set_count(ilocal, 0);
+}
+
+/* ----------------------------------------------------------------------
+   data files: the Atoms section holds sphere's density, from which read_data computes the mass
+   as density * (4 pi / 3 r^3).  Of the doubles next to mass / volume, the one that gives the
+   mass back exactly is written (one exists for every mass made from a density by read_data or
+   set), so a data file restores every mass bit for bit
+------------------------------------------------------------------------- */
+
+void AtomVecMCA::pack_data_pre(int ilocal)
+{
+  const double r = atom->radius[ilocal], mass = atom->rmass[ilocal];
+  AtomVecSphere::pack_data_pre(ilocal);    // diameter and density in place of radius and mass
+  if (r == 0.0) return;
+  const double volume = 4.0 * MathConst::MY_PI / 3.0 * r * r * r;    // as read_data computes it
+  double &density = atom->rmass[ilocal];
+  double below = density, above = density;
+  for (int ulp = 0; ulp <= 4; ulp++) {
+    if (below * volume == mass) {
+      density = below;
+      return;
+    }
+    if (above * volume == mass) {
+      density = above;
+      return;
+    }
+    below = std::nextafter(below, 0.0);
+    above = std::nextafter(above, HUGE_VAL);
+  }
 }
 
 /* ----------------------------------------------------------------------

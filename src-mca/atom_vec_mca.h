@@ -27,6 +27,7 @@ class AtomVecMCA : public AtomVecSphere {
   void grow_pointers() override;
   void create_atom_post(int) override;
   void data_atom_post(int) override;
+  void pack_data_pre(int) override;
   void pack_restart_pre(int) override;
   void unpack_restart_init(int) override;
 

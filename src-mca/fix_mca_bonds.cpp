@@ -405,37 +405,31 @@ void FixMCABonds::read_data_section(char * /*keyword*/, int n, char *buf, tagint
 void FixMCABonds::read_entry(const char *line, tagint id_offset, int &nmatched, tagint *bad_tag)
 {
   const std::string text = utils::trim(utils::trim_comment(line));
-  ValueTokenizer words(text);
-  tagint itag = 0, jtag = 0;
-  int bond_state = 0;
-  double bond_r0 = 0.0, gamma[3] = {0.0, 0.0, 0.0}, rolling[3] = {0.0, 0.0, 0.0}, twist = 0.0;
-  const size_t count = words.count();
+  const std::vector<std::string> words = utils::split_words(text);
+  const size_t count = words.size();
   if (count != NCOLUMNS && count != NCOLUMNS_SHEAR_ONLY)
     error->all(FLERR,
                "read_data: invalid MCA Bonds line '{}': {} values, expected {} '{}' (or the first "
                "{})",
                text, count, NCOLUMNS, COLUMN_NAMES, NCOLUMNS_SHEAR_ONLY);
-  try {
-    itag = words.next_tagint() + id_offset;
-    jtag = words.next_tagint() + id_offset;
-    bond_state = words.next_int();
-    bond_r0 = words.next_double();
-    for (double &g : gamma) g = words.next_double();
-    if (count == NCOLUMNS) {
-      for (double &r : rolling) r = words.next_double();
-      twist = words.next_double();
-    }
-  } catch (TokenizerException &e) {
-    error->all(FLERR,
-               "read_data: invalid MCA Bonds line '{}': {} (columns '{}': two atom IDs and the "
-               "state are integers, the rest numbers)",
-               text, e.what(), COLUMN_NAMES);
+  // column c by name: integers (IDs, state) and finite numbers (the rest)
+  const std::vector<std::string> names = utils::split_words(COLUMN_NAMES);
+  const std::string where = "read_data: MCA Bonds line '" + text + "': ";
+  auto integer = [&](size_t c) {
+    return MCAInput::integer(FLERR, where + names[c], words[c], lmp);
+  };
+  auto number = [&](size_t c) {
+    return MCAInput::finite_number(FLERR, where + names[c], words[c], lmp);
+  };
+  const tagint itag = integer(0) + id_offset, jtag = integer(1) + id_offset;
+  const int bond_state = integer(2);
+  const double bond_r0 = number(3);
+  double gamma[3], rolling[3] = {0.0, 0.0, 0.0}, twist = 0.0;
+  for (int d = 0; d < 3; d++) gamma[d] = number(4 + d);
+  if (count == NCOLUMNS) {
+    for (int d = 0; d < 3; d++) rolling[d] = number(7 + d);
+    twist = number(10);
   }
-  bool finite = std::isfinite(bond_r0) && std::isfinite(twist);
-  for (int d = 0; d < 3; d++)
-    finite = finite && std::isfinite(gamma[d]) && std::isfinite(rolling[d]);
-  if (!finite)
-    error->all(FLERR, "read_data: MCA Bonds line '{}': every value must be a finite number", text);
   if (itag <= 0 || jtag <= 0 || itag == jtag)
     error->all(FLERR, "read_data: MCA Bonds line '{}': atom IDs must be > 0 and distinct", text);
   if (bond_state < 0 || (bond_state & ~MCA::BondEntry::STATE_BITS))

@@ -136,6 +136,7 @@ void PairMCA::init_style()
   const int ntypes = atom->ntypes;
   auto *av = dynamic_cast<AtomVecMCA *>(atom->avec);
   std::vector<double> rad(ntypes + 1, 0.0), r0max(ntypes + 1, 0.0);
+  check_automata();
   for (int i = 0; i < atom->nlocal; i++) {
     const int t = atom->type[i];
     rad[t] = MAX(rad[t], atom->radius[i]);
@@ -144,6 +145,35 @@ void PairMCA::init_style()
   }
   MPI_Allreduce(rad.data(), type_maxrad, ntypes + 1, MPI_DOUBLE, MPI_MAX, world);
   MPI_Allreduce(r0max.data(), type_maxr0, ntypes + 1, MPI_DOUBLE, MPI_MAX, world);
+}
+
+/* ----------------------------------------------------------------------
+   every automaton a sphere of finite diameter and mass (LAMMPS's set accepts diameter 1e999
+   or 0; an infinite radius would give an infinite cutoff, a zero one no contact at all)
+------------------------------------------------------------------------- */
+
+void PairMCA::check_automata()
+{
+  tagint bad = 0;
+  double bad_radius = 0.0, bad_mass = 0.0;
+  for (int i = 0; i < atom->nlocal && !bad; i++) {
+    const double r = atom->radius[i], m = atom->rmass[i];
+    if (!(std::isfinite(r) && r > 0.0 && std::isfinite(m) && m > 0.0)) {
+      bad = atom->tag[i];
+      bad_radius = r;
+      bad_mass = m;
+    }
+  }
+  tagint first = bad ? bad : MAXTAGINT, first_all = MAXTAGINT;
+  MPI_Allreduce(&first, &first_all, 1, MPI_LMP_TAGINT, MPI_MIN, world);
+  if (first_all == MAXTAGINT) return;
+  double values[2] = {bad == first_all ? bad_radius : 0.0, bad == first_all ? bad_mass : 0.0};
+  double values_all[2];
+  MPI_Allreduce(values, values_all, 2, MPI_DOUBLE, MPI_SUM, world);
+  error->all(FLERR,
+             "pair_style mca: atom {} has radius {} and mass {}: every automaton needs a finite "
+             "diameter > 0 and a finite density > 0 (set diameter, set density, data file)",
+             first_all, values_all[0], values_all[1]);
 }
 
 /* ----------------------------------------------------------------------

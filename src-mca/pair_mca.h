@@ -181,6 +181,7 @@ class PairMCA : public Pair {
   void read_material_file(int narg, char **arg);
   void check_material_units(const std::string &text, const char *name);
   Coeffs mixed_coeffs(int i, int j) const;    // mixing rule of two types' own coefficients
+  void check_automata();
   void check_time_step();
   void check_finite_forces();
   int settings_choice(int iarg, int narg, char **arg, const char *first, const char *second);

@@ -340,11 +340,18 @@ void PairMCA::read_material_file(int narg, char **arg)
     if (words[0] == "material" && words.size() >= 2) {
       // density and diameter document the material; they are set with 'set', not here
       std::vector<std::string> forces;
-      for (size_t w = 2; w < words.size(); w += 2)
+      for (size_t w = 2; w < words.size(); w += 2) {
         if (words[w] != "density" && words[w] != "diameter") {
           forces.push_back(words[w]);
           if (w + 1 < words.size()) forces.push_back(words[w + 1]);
+          continue;
         }
+        if (w + 1 >= words.size())
+          error->all(FLERR, "{}: keyword {} needs a value", where, words[w]);
+        const double v = MCAInput::finite_number(FLERR, where + ": " + words[w], words[w + 1], lmp);
+        if (!(v > 0.0))
+          error->all(FLERR, "{}: {} must be > 0, got {}", where, words[w], words[w + 1]);
+      }
       if (material_line.count(words[1]))
         error->all(FLERR, "{}: material '{}' is defined again (first on line {})", where, words[1],
                    material_line[words[1]]);

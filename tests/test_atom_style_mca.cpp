@@ -284,16 +284,11 @@ TEST_F(AtomStyleMCA, BondListsSurviveDataFileBitForBit)
   EXPECT_EQ(lmp->atom->natoms, NATOMS);
   EXPECT_EQ(mismatches_with_rule(), 0);
 
-  // x, v, omega, radius, image exact; rmass goes through sphere's density column, so it is
-  // exact only to round-off of rho * 4/3 pi r^3 (a few ulp)
+  // x, v, omega, radius, image exact; rmass too: it goes through sphere's density column, and
+  // atom_style mca writes the density whose product with the volume gives the mass back
   const Snapshot after = snapshot();
-  for (size_t k = 0; k < before.values.size(); k++) {
-    if (k % Snapshot::NV == 10) {
-      EXPECT_NEAR(after.values[k], before.values[k], 4e-16 * before.values[k]);
-    } else {
-      EXPECT_EQ(after.values[k], before.values[k]) << "value " << k % Snapshot::NV;
-    }
-  }
+  for (size_t k = 0; k < before.values.size(); k++)
+    EXPECT_EQ(after.values[k], before.values[k]) << "value " << k % Snapshot::NV;
   MPI_Barrier(MPI_COMM_WORLD);
   if (me == 0) std::remove(data.c_str());
 }

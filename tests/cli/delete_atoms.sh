@@ -5,9 +5,8 @@
 # partners renamed with the new IDs): the two data files after 100 steps agree line by line
 set -u
 tag=$1; renumber=$2; reset=$3; shift 3
-launcher=()
-while [ "$1" != "--" ]; do launcher+=("$1"); shift; done
-lmp=$2
+. "$(dirname "$0")/launcher_args.sh"
+launcher_args "$@"
 p=tmp.delete_$tag
 rm -f $p.*
 for order in bond_first delete_first; do

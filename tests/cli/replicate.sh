@@ -5,13 +5,12 @@
 # the cell, same vector to the partner, same state and histories); the copies then run
 set -u
 tag=$1; rep=$2; shift 2
-launcher=()
-while [ "$1" != "--" ]; do launcher+=("$1"); shift; done
-lmp=$2
+. "$(dirname "$0")/launcher_args.sh"
+launcher_args "$@"
 p=tmp.replicate_$tag
 rm -f $p.*
 out=$("${launcher[@]}" "$lmp" -log none -echo none -in replicate.in -var rep "$rep" -var name $p -var write yes 2>&1)
 if [ $? != 0 ] || ! grep -q "^replicated run OK" <<<"$out"; then
   echo "FAIL: the run"; echo "$out" | grep -B2 -A3 ERROR | head; exit 1
 fi
-/usr/bin/env python3 check_replicate.py $p.original.data $p.replicated.data $rep
+"${MCA_PYTHON:-python3}" check_replicate.py $p.original.data $p.replicated.data $rep

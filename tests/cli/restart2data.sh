@@ -6,9 +6,8 @@
 # the reference is LAMMPS's own write_data
 set -u
 tag=$1; shift
-launcher=()
-while [ "$1" != "--" ]; do launcher+=("$1"); shift; done
-lmp=$2
+. "$(dirname "$0")/launcher_args.sh"
+launcher_args "$@"
 p=tmp.r2d_$tag
 rm -f $p.*
 "$lmp" -log none -echo none -in restart2data.in -var name $p >/dev/null || { echo "FAIL: make"; exit 1; }

@@ -29,9 +29,10 @@ set_tests_properties(cli.log_file.np1 PROPERTIES LABELS "cli;np1" ENVIRONMENT "$
 
 # bad input of atom_style mca and of data files, named in the error
 foreach(np 1 2)
+  mca_launcher(${np} launcher)
   mca_add_cli_test(style_maxbond_zero ${np} 1 "${E}atom_style mca: maxbond must be between 1 and 512, got 0"
                    -in bad_style.in -var args "maxbond 0")
-  mca_add_cli_test(style_maxbond_text ${np} 1 "${E}Expected integer parameter instead of 'many'"
+  mca_add_cli_test(style_maxbond_text ${np} 1 "${E}atom_style mca: maxbond must be an integer, got 'many'"
                    -in bad_style.in -var args "maxbond many")
   mca_add_cli_test(style_maxbond_missing ${np} 1 "${E}atom_style mca: keyword maxbond needs a value"
                    -in bad_style.in -var args "maxbond")
@@ -55,27 +56,19 @@ foreach(np 1 2)
   mca_add_cli_cases(data_counts ${np} read_bonds.in
       "data|data/bad_bond_count_small.data|read_data data/bad_bond_count_small.data: the header announces 4 mca bonds, the MCA Bonds section has 6 lines"
       "data|data/bad_bond_count_large.data|the header announces 8 mca bonds, the MCA Bonds section has 6 lines"
-      "data|data/bad_atom_count_small.data|the header announces 3 atoms, the Atoms section has more lines [(]'4 1 1.0 1.0 4.0 5.0 5.0'[)]"
-      "data|data/bad_atom_count_large.data|the header announces 5 atoms, the Atoms section ends after 4 lines")
-  # numbers: finite (LAMMPS 2021 reads 1e999 as infinity, 2025 refuses it), numeric
-  set(OOR "Floating point number 1e999 in input script or data file is out of range")
-  set(NOT_FLOAT "Not a valid floating-point number")
-  mca_add_cli_test(data_bond_r0_inf ${np} 1
-                   "${E}read_data: (MCA Bonds line '1 2 1 1e999 0 0 0': every value must be a finite number|invalid MCA Bonds line '1 2 1 1e999 0 0 0': ${NOT_FLOAT}: '1e999')"
-                   -in read_bonds.in -var data data/bad_bond_r0_inf.data)
-  mca_add_cli_test(data_bond_gamma_inf ${np} 1
-                   "${E}read_data: (MCA Bonds line '3 4 1 1.0 0 0 inf': every value must be a finite number|invalid MCA Bonds line '3 4 1 1.0 0 0 inf': ${NOT_FLOAT}: 'inf')"
-                   -in read_bonds.in -var data data/bad_bond_gamma_inf.data)
-  mca_add_cli_test(data_bond_text ${np} 1
-                   "${E}read_data: invalid MCA Bonds line '2 3 1 1.0 0 x 0': ${NOT_FLOAT}: 'x' [(]columns"
-                   -in read_bonds.in -var data data/bad_bond_text.data)
+      "data|data/bad_atom_count_small.data|the header announces 3 atoms, the Atoms section has 4 lines"
+      "data|data/bad_atom_count_large.data|the header announces 5 atoms, the Atoms section has 4 lines")
+  # numbers: finite (LAMMPS 2021 reads 1e999 as infinity), numeric
+  mca_add_cli_cases(data_values ${np} read_bonds.in
+      "data|data/bad_bond_r0_inf.data|read_data: MCA Bonds line '1 2 1 1e999 0 0 0': r0 must be a finite number, got 1e999"
+      "data|data/bad_bond_gamma_inf.data|read_data: MCA Bonds line '3 4 1 1.0 0 0 inf': gamma_z must be a number, got 'inf'"
+      "data|data/bad_bond_text.data|read_data: MCA Bonds line '2 3 1 1.0 0 x 0': gamma_y must be a number, got 'x'")
   mca_add_cli_test(data_atom_diameter_inf ${np} 1
-                   "^ERROR( on proc [01])?: (read_data: atom 2 of the Atoms section: diameter and density must be finite numbers|${OOR})"
+                   "${E}read_data data/bad_atom_diameter.data: line 2 of the Atoms section [(]'2 1 1e999 1.0 2.0 5.0 5.0'[)]: diameter must be a finite number, got 1e999"
                    -in read_bonds.in -var data data/bad_atom_diameter.data)
   # lmp -restart2data (write_data noinit: the entry count is summed when the section is written)
   add_test(NAME cli.restart2data.np${np}
-           COMMAND ${CLI}/restart2data.sh np${np} ${MPIEXEC_EXECUTABLE} ${MCA_MPIEXEC_FLAGS} -np ${np}
-                   -- $<TARGET_FILE:lmp_mca>)
+           COMMAND ${CLI}/restart2data.sh np${np} ${launcher} -- $<TARGET_FILE:lmp_mca>)
   set_tests_properties(cli.restart2data.np${np} PROPERTIES PROCESSORS ${np} TIMEOUT 120
                        WORKING_DIRECTORY ${CLI} LABELS "cli;np${np}" ENVIRONMENT "${MCA_TEST_ENV}")
   # delete_atoms (IDs compressed or kept) and reset_atom_ids keep the bond lists right
@@ -86,7 +79,7 @@ foreach(np 1 2)
     list(GET parts 2 reset)
     add_test(NAME cli.delete_atoms_${name}.np${np}
              COMMAND ${CLI}/delete_atoms.sh ${name}_np${np} ${renumber} ${reset}
-                     ${MPIEXEC_EXECUTABLE} ${MCA_MPIEXEC_FLAGS} -np ${np} -- $<TARGET_FILE:lmp_mca>)
+                     ${launcher} -- $<TARGET_FILE:lmp_mca>)
     set_tests_properties(cli.delete_atoms_${name}.np${np} PROPERTIES PROCESSORS ${np} TIMEOUT 120
                          WORKING_DIRECTORY ${CLI} LABELS "cli;np${np}" ENVIRONMENT "${MCA_TEST_ENV}")
   endforeach()
@@ -99,7 +92,7 @@ foreach(np 1 2)
   endif()
   add_test(NAME cli.replicate.np${np}
            COMMAND ${CLI}/replicate.sh np${np} ${rep}
-                   ${MPIEXEC_EXECUTABLE} ${MCA_MPIEXEC_FLAGS} -np ${np} -- $<TARGET_FILE:lmp_mca>)
+                   ${launcher} -- $<TARGET_FILE:lmp_mca>)
   set_tests_properties(cli.replicate.np${np} PROPERTIES PROCESSORS ${np} TIMEOUT 120
                        WORKING_DIRECTORY ${CLI} LABELS "cli;np${np}" ENVIRONMENT "${MCA_TEST_ENV}")
   mca_add_cli_test(replicate_sphere ${np} 0 "^natoms 192$" -in replicate_sphere.in)
@@ -107,6 +100,12 @@ foreach(np 1 2)
       "rep|0 1 1|replicate: the number of copies along x must be >= 1, got 0"
       "rep|2 2|replicate: expected nx ny nz, got 2 value[(]s[)]"
       "rep|2 1 1 bond/periodic|replicate with atom_style mca: unknown keyword 'bond/periodic' [(]allowed: bbox[)]")
+  # a partly broken block, carved and replicated, continues bit for bit through a restart (with
+  # a pore fluid), a data file, a restart file and lmp -restart2data
+  add_test(NAME cli.roundtrip.np${np}
+           COMMAND ${CLI}/roundtrip.sh np${np} ${launcher} -- $<TARGET_FILE:lmp_mca>)
+  set_tests_properties(cli.roundtrip.np${np} PROPERTIES PROCESSORS ${np} TIMEOUT 300
+                       WORKING_DIRECTORY ${CLI} LABELS "cli;np${np}" ENVIRONMENT "${MCA_TEST_ENV}")
   # the lists as a whole, checked at the first init after read_data (or read_restart)
   mca_add_cli_test(data_bond_lists_agree ${np} 0 "^bond lists OK$"
                    -in check_bonds.in -var data data/bonded4.data)
@@ -129,11 +128,12 @@ endforeach()
 # unfix MCA_BONDS: atom_style mca defines the fix again at the next init, write_data keeps the
 # bonds (the file says 6 mca bonds, as the input)
 foreach(np 1 2)
+  mca_launcher(${np} launcher)
   add_test(NAME cli.unfix_bonds_kept.np${np}
            COMMAND ${CLI}/run_case.sh 0
                    "WARNING: atom_style mca: fix MCA_BONDS [(]mca/bonds[)] was removed. defined again"
                    --file ${CLI}/tmp.unfix_bonds_np${np}.data "^6 mca bonds$" --
-                   ${MPIEXEC_EXECUTABLE} ${MCA_MPIEXEC_FLAGS} -np ${np} $<TARGET_FILE:lmp_mca>
+                   ${launcher} $<TARGET_FILE:lmp_mca>
                    -log none -in unfix_bonds.in -var data data/bonded4.data
                    -var out tmp.unfix_bonds_np${np}.data)
   set_tests_properties(cli.unfix_bonds_kept.np${np} PROPERTIES PROCESSORS ${np} TIMEOUT 60

@@ -37,7 +37,7 @@ foreach(np 1 2)
       "args|dx 1.0 rho 1.0 nu 0.1 wall zlo wall zhi force 0 0 v_atomic|variable atomic for force z is not equal-style")
   mca_add_cli_cases(lbe ${np} lbe_case.in ${cases})
   mca_add_cli_test(lbe_not_finite ${np} 1
-                   "${E}(fix lbe_d3q19: rho must be a finite number, got 1e999|Floating point number 1e999 in input script or data file is out of range)"
+                   "${E}fix lbe_d3q19: rho must be a finite number, got 1e999"
                    -in lbe_case.in -var args "dx 1.0 rho 1e999 nu 0.1 wall zlo wall zhi")
   mca_add_cli_cases(lbe_psm ${np} lbe_psm_case.in
       "comm|vel no cutoff 4|couple psm requires ghost velocities: use comm_modify vel yes"

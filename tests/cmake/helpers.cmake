@@ -14,13 +14,24 @@ function(mca_add_gtest name)
   endforeach()
 endfunction()
 
+# mca_launcher(NP VAR): the command line that starts a program on NP ranks - mpiexec for 2 or
+# more; one rank runs the program itself (an MPI singleton: the same library, without the
+# seconds mpiexec spends starting and stopping)
+function(mca_launcher np var)
+  if(np EQUAL 1)
+    set(${var} "" PARENT_SCOPE)
+  else()
+    set(${var} ${MPIEXEC_EXECUTABLE} ${MCA_MPIEXEC_FLAGS} -np ${np} PARENT_SCOPE)
+  endif()
+endfunction()
+
 # mca_add_cli_test(NAME NP RC REGEX ARGS...) : `lmp_mca -log none ARGS` on NP ranks must exit
 # with RC and print a line matching REGEX (error cases: the message names the problem)
 set(CLI ${CMAKE_CURRENT_SOURCE_DIR}/cli)
 function(mca_add_cli_test name np rc regex)
+  mca_launcher(${np} launcher)
   add_test(NAME cli.${name}.np${np}
-           COMMAND ${CLI}/run_case.sh ${rc} ${regex} --
-                   ${MPIEXEC_EXECUTABLE} ${MCA_MPIEXEC_FLAGS} -np ${np} $<TARGET_FILE:lmp_mca>
+           COMMAND ${CLI}/run_case.sh ${rc} ${regex} -- ${launcher} $<TARGET_FILE:lmp_mca>
                    -log none ${ARGN})
   set_tests_properties(cli.${name}.np${np} PROPERTIES PROCESSORS ${np} TIMEOUT 60
                        WORKING_DIRECTORY ${CLI} LABELS "cli;np${np}" ENVIRONMENT "${MCA_TEST_ENV}")

@@ -10,6 +10,7 @@ set_tests_properties(test_pair_mca_block.np2 test_pair_mca_block.np4 PROPERTIES
 
 # pair_style mca / pair_coeff / material files / mca_bonds: bad input named in the error
 foreach(np 1 2)
+  mca_launcher(${np} launcher)
   set(cases
       "coeff|1 1 eps_max 0.1 chi 5|pair_coeff mca: types 1 1 have no coefficients yet: missing required keyword k"
       "coeff|1 1 k 10|pair_coeff mca: types 1 1 have no coefficients yet: missing required keyword eps_max"
@@ -47,9 +48,9 @@ foreach(np 1 2)
       "bonds|explode all all|mca_bonds: unknown mode 'explode' [(]allowed: create break[)]"
       "bonds|create all nogroup tol 0.01|mca_bonds: group nogroup does not exist")
   mca_add_cli_cases(pair ${np} pair_case.in ${cases})
-  # an overflowing number: LAMMPS 2021 parses it as inf (our check), LAMMPS 2025 refuses it
+  # an overflowing number (LAMMPS 2021's own parser takes it as inf, 2025's refuses it unnamed)
   mca_add_cli_test(pair_coeff_not_finite ${np} 1
-                   "${E}(pair_coeff mca: eps_max must be a finite number, got 1e999|Floating point number 1e999 in input script or data file is out of range)"
+                   "${E}pair_coeff mca: eps_max must be a finite number, got 1e999"
                    -in pair_case.in -var coeff "1 1 k 10 eps_max 1e999")
   foreach(kw "bonds|create all all tol 1e999|mca_bonds create: tol" "pstyle|solid_fraction 1e999|pair_style mca: solid_fraction")
     string(REPLACE "|" ";" parts "${kw}")
@@ -58,7 +59,7 @@ foreach(np 1 2)
     list(GET parts 2 what)
     string(MAKE_C_IDENTIFIER "${var}" tag)
     mca_add_cli_test(not_finite_${tag} ${np} 1
-                     "${E}(${what} must be a finite number, got 1e999|Floating point number 1e999 in input script or data file is out of range)"
+                     "${E}${what} must be a finite number, got 1e999"
                      -in pair_case.in -var ${var} "${value}")
   endforeach()
   mca_add_cli_test(pair_material_file ${np} 0 "^case OK$" -in pair_case.in -var units si
@@ -82,7 +83,7 @@ foreach(np 1 2)
   add_test(NAME cli.pair_partial_mixed.np${np}
            COMMAND ${CLI}/run_case.sh 0 "" --file ${CLI}/tmp.pair_partial_np${np}.data
                    "^1 2 k 64233.4[0-9]* eps_max 0.000386609[0-9]* chi [0-9.e+]* eta 0 g "
-                   -- ${MPIEXEC_EXECUTABLE} ${MCA_MPIEXEC_FLAGS} -np ${np} $<TARGET_FILE:lmp_mca>
+                   -- ${launcher} $<TARGET_FILE:lmp_mca>
                    -log none -in pair_partial.in -var name tmp.pair_partial_np${np}.data)
   set_tests_properties(cli.pair_partial_mixed.np${np} PROPERTIES PROCESSORS ${np} TIMEOUT 60
                        WORKING_DIRECTORY ${CLI} LABELS "cli;np${np}" ENVIRONMENT "${MCA_TEST_ENV}")
