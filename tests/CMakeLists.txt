@@ -30,3 +30,16 @@ include(cmake/examples.cmake)
 include(cmake/fluid.cmake)
 include(cmake/crosscheck.cmake)
 include(cmake/badinput.cmake)
+
+# The sanitized build runs the pair loop about 25x slower (bulk_fcc: 1.6 s -> 41 s alone, over
+# its 60 s limit when two tests share the cores): its limits are scaled, not the tests changed.
+if(MCA_SANITIZE)
+  get_property(_mca_tests DIRECTORY PROPERTY TESTS)
+  foreach(_t IN LISTS _mca_tests)
+    get_test_property(${_t} TIMEOUT _limit)
+    if(_limit)
+      math(EXPR _limit "${_limit} * 4")
+      set_tests_properties(${_t} PROPERTIES TIMEOUT ${_limit})
+    endif()
+  endforeach()
+endif()
