@@ -115,6 +115,8 @@ target_link_libraries(mca_common INTERFACE mca_lammps_headers)
 add_library(mca_automata OBJECT
   src-mca/atom_vec_mca.cpp
   src-mca/compute_mca_atom.cpp
+  src-mca/compute_mca_bond_local.cpp
+  src-mca/compute_mca_fragment_atom.cpp
   src-mca/fix_mca_bonds.cpp
   src-mca/mca_bonds.cpp
   src-mca/pair_mca.cpp

@@ -8,6 +8,8 @@
 #include "atom_ids_mca.h"
 #include "atom_vec_mca.h"
 #include "compute_mca_atom.h"
+#include "compute_mca_bond_local.h"
+#include "compute_mca_fragment_atom.h"
 #include "force.h"
 #include "fix_lbe_d3q19.h"
 #include "fix_mca_bonds.h"
@@ -57,6 +59,10 @@ const MCAStyles::Entry style_table[] = {
      nullptr, &make_fix<FixLbeD3Q19>, nullptr, nullptr, nullptr},
     {"compute", "mca/atom", "bonds, damage, volume strain per automaton",
      nullptr, nullptr, nullptr, nullptr, &make_compute<ComputeMCAAtom>},
+    {"compute", "mca/bond/local", "bonds, cracks and contacts as local rows (dump local)",
+     nullptr, nullptr, nullptr, nullptr, &make_compute<ComputeMCABondLocal>},
+    {"compute", "mca/fragment/atom", "fragment ID per automaton (components of intact bonds)",
+     nullptr, nullptr, nullptr, nullptr, &make_compute<ComputeMCAFragmentAtom>},
     {"command", "mca_bonds", "create or break MCA bonds",
      nullptr, nullptr, &make_command<MCABonds>, nullptr, nullptr},
     {"command", "read_data", "read_data checked for atom_style mca",

@@ -51,6 +51,7 @@
 
 namespace LAMMPS_NS {
 class Command;
+class Compute;
 class NeighList;
 class Pair;
 
@@ -124,6 +125,17 @@ inline void forward_comm_fix(Comm *comm, Fix *fix)
   comm->forward_comm(fix);
 #else
   comm->forward_comm_fix(fix);
+#endif
+}
+
+// forward communication of a compute's per-atom data (owners to ghost copies)
+// (2021: Comm::forward_comm_compute(Compute *); 2025: Comm::forward_comm(Compute *, int = 0))
+inline void forward_comm_compute(Comm *comm, Compute *compute)
+{
+#if MCA_LAMMPS_NEW_API
+  comm->forward_comm(compute);
+#else
+  comm->forward_comm_compute(compute);
 #endif
 }
 

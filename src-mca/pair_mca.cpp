@@ -123,6 +123,7 @@ void PairMCA::init_style()
 {
   stress_requested = 0;    // consumers of the automaton stresses set it in their init()
   fail_by_stress = 0;      // init_one sets both for type pairs with break stress|mohr
+  envelopes_stale = true;
   fail_by_mohr = 0;
   if (!dynamic_cast<AtomVecMCA *>(atom->avec))
     error->all(FLERR, "pair_style mca requires atom_style mca");
@@ -284,11 +285,19 @@ void PairMCA::grow_peratom()
 
 template <typename Visit> void PairMCA::for_each_neighbor_pair(Visit &&visit)
 {
+  for_each_neighbor_pair(visit, [](int) {});
+}
+
+// the same, with done(i) after the last pair of i
+template <typename Visit, typename Done>
+void PairMCA::for_each_neighbor_pair(Visit &&visit, Done &&done)
+{
   int p = 0;
   for (int ii = 0; ii < list->inum; ii++) {
     const int i = list->ilist[ii];
     const int *jlist = list->firstneigh[i];
     for (int jj = 0; jj < list->numneigh[i]; jj++, p++) visit(i, jlist[jj] & NEIGHMASK, p);
+    done(i);
   }
 }
 
@@ -587,6 +596,51 @@ void PairMCA::rolling_couple(const Coeffs &c, const PairGeometry &g, double fn, 
 }
 
 /* ----------------------------------------------------------------------
+   Love-Weber stress of an automaton, one pair's share before the division by the volume:
+   sym(c (x) F) with the contact point c = lever n and the force F on the automaton (on j the
+   point -q_j n and the force -F: the same product), i.e. lever sym(n (x) F); compute_forces
+   then multiplies the sum by 1 / V_i, V_i = (4/3) pi R^3 / solid_fraction
+------------------------------------------------------------------------- */
+
+inline void PairMCA::add_moments(double *sigma_i, double q_i, double *sigma_j, double q_j,
+                                 const Vec3 &n, const Vec3 &force)
+{
+  const double s[6] = {n[0] * force[0],
+                       n[1] * force[1],
+                       n[2] * force[2],
+                       0.5 * (n[0] * force[1] + n[1] * force[0]),
+                       0.5 * (n[0] * force[2] + n[2] * force[0]),
+                       0.5 * (n[1] * force[2] + n[2] * force[1])};
+  for (int c = 0; c < 6; c++) sigma_i[c] += q_i * s[c];
+  if (sigma_j)
+    for (int c = 0; c < 6; c++) sigma_j[c] += q_j * s[c];
+}
+
+/* ----------------------------------------------------------------------
+   break bond: the bond's elastic normal stress F_n / S reaches its tensile strength, or its
+   shear stress |F_s| / S the Mohr-Coulomb strength c + sigma_n tan(phi) under the compressive
+   normal stress sigma_n = max(0, -F_n / S); S = pi min(R_i, R_j)^2
+------------------------------------------------------------------------- */
+
+inline bool PairMCA::bond_strength_exceeded(const Coeffs &c, double tan_phi, const PairForce &pf,
+                                            double rmin)
+{
+  // on the cross-section S = pi R^2 with second moments I = pi R^4 / 4 (bending) and J = 2 I
+  // (twisting): sigma = F_n / S + M_b R / I, tau = |F_s| / S + M_t R / J, compared as forces
+  // (times S): F_n + 4 M_b / R >= sigma_t S, |F_s| + 2 M_t / R >= c S + max(0, -sigma S) tan(phi)
+  const double area = MCA::PI * rmin * rmin;
+  double normal = pf.normal_elastic, twisting = 0.0;
+  if (pf.bending > 0.0 || pf.twisting > 0.0) {
+    normal += 4.0 * pf.bending / rmin;
+    twisting = 2.0 * pf.twisting / rmin;
+  }
+  if (normal >= c.sigma_t * area) return true;
+  // |F_s| >= strength - twisting, squared (no square root on the path of every bond)
+  const double strength = c.cohesion * area + MAX(0.0, -normal) * tan_phi - twisting;
+  return strength <= 0.0 || pf.shear_elastic.squaredNorm() >= strength * strength;
+}
+
+/* ----------------------------------------------------------------------
    pass 2: forces and torques on the owned automata of every pair, contact bookkeeping
 ------------------------------------------------------------------------- */
 
@@ -600,8 +654,10 @@ void PairMCA::compute_forces(int eflag, double dt)
   if (stress_requested)
     for (int i = 0; i < nlocal; i++)
       for (int c = 0; c < 6; c++) stress[i][c] = 0.0;
+  bonded_pairs.clear();    // the pairs the stress criteria visit after the forces
+  double moment_i[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};    // i's share of its stress, this i
 
-  for_each_neighbor_pair([&](int i, int j, int p) {
+  auto visit = [&](int i, int j, int p) {
     int mi = pair_entry[2 * p], mj = pair_entry[2 * p + 1];
     PairGeometry g;
     const Vec3 del = vec(x[j]) - vec(x[i]);
@@ -631,15 +687,13 @@ void PairMCA::compute_forces(int eflag, double dt)
     const Coeffs &c = param[type[i]][type[j]];
     // the histories advance in i's entry only (j's: mirror_pair_histories)
     const PairForce pf = pair_force(c, g, bonded, ei, dt, eflag);
-    if (bonded && c.failure == FAIL_BOND) {
-      double sigma, tau;
-      bond_stresses(pf, g.rmin, sigma, tau);
-      if (bond_strength_exceeded(c, friction_of(type[i], type[j]).tan_phi, sigma, tau)) {
-        // this step's force stands; the bond breaks at the start of the next force evaluation
-        ei.state |= Entry::BREAKING;
-        if (mj >= 0) avec->entry(j, mj).state |= Entry::BREAKING;
-      }
+    if (bonded && c.failure == FAIL_BOND &&
+        bond_strength_exceeded(c, friction_of(type[i], type[j]).tan_phi, pf, g.rmin)) {
+      // this step's force stands; the bond breaks at the start of the next force evaluation
+      ei.state |= Entry::BREAKING;
+      if (mj >= 0) avec->entry(j, mj).state |= Entry::BREAKING;
     }
+    if (bonded && fail_by_stress) bonded_pairs.push_back({i, j, p});
 
     add_to(f[i], pf.total);
     add_to(torque[i], MCA::contact_torque(g.q_i, g.n, pf.tangential) + pf.couple);
@@ -647,15 +701,22 @@ void PairMCA::compute_forces(int eflag, double dt)
       add_to(f[j], -pf.total);
       add_to(torque[j], MCA::contact_torque(g.q_j, g.n, pf.tangential) - pf.couple);
     }
-    if (stress_requested) {
-      // j's contact point is -q_j n from its centre and its force -F: the same product
-      add_stress(i, g.q_i, g.n, pf.total);
-      if (j < nlocal) add_stress(j, g.q_j, g.n, pf.total);
-    }
+    if (stress_requested)
+      add_moments(moment_i, g.q_i, j < nlocal ? stress[j] : nullptr, g.q_j, g.n, pf.total);
     if (evflag)
       ev_tally_xyz(i, j, nlocal, 0, pf.energy, 0.0, pf.total[0], pf.total[1], pf.total[2], -del[0],
                    -del[1], -del[2]);
+  };
+  for_each_neighbor_pair(visit, [&](int i) {
+    if (!stress_requested) return;
+    for (int c = 0; c < 6; c++) stress[i][c] += moment_i[c], moment_i[c] = 0.0;
   });
+  if (stress_requested)
+    for (int i = 0; i < nlocal; i++) {
+      const double volume = 4.0 / 3.0 * MCA::PI * radius[i] * radius[i] * radius[i];
+      const double s = solid_fraction / volume;
+      for (int c = 0; c < 6; c++) stress[i][c] *= s;
+    }
 }
 
 /* ----------------------------------------------------------------------
@@ -682,45 +743,6 @@ void PairMCA::mirror_pair_histories()
 void PairMCA::mirror_pair_histories(Force *force)
 {
   if (auto *pair = dynamic_cast<PairMCA *>(force->pair)) pair->mirror_pair_histories();
-}
-
-/* ----------------------------------------------------------------------
-   Love-Weber stress of automaton i from one pair: sym(c (x) F) / V_i with the contact point
-   c = lever n and the force F on i; V_i = (4/3) pi R^3 / solid_fraction
-------------------------------------------------------------------------- */
-
-void PairMCA::add_stress(int i, double lever, const Vec3 &n, const Vec3 &force)
-{
-  const double R = atom->radius[i];
-  const double s = lever * solid_fraction / (4.0 / 3.0 * MCA::PI * R * R * R);
-  double *sigma = stress[i];
-  sigma[0] += s * n[0] * force[0];
-  sigma[1] += s * n[1] * force[1];
-  sigma[2] += s * n[2] * force[2];
-  sigma[3] += 0.5 * s * (n[0] * force[1] + n[1] * force[0]);
-  sigma[4] += 0.5 * s * (n[0] * force[2] + n[2] * force[0]);
-  sigma[5] += 0.5 * s * (n[1] * force[2] + n[2] * force[1]);
-}
-
-/* ----------------------------------------------------------------------
-   break bond: the bond's elastic normal stress F_n / S reaches its tensile strength, or its
-   shear stress |F_s| / S the Mohr-Coulomb strength c + sigma_n tan(phi) under the compressive
-   normal stress sigma_n = max(0, -F_n / S); S = pi min(R_i, R_j)^2
-------------------------------------------------------------------------- */
-
-void PairMCA::bond_stresses(const PairForce &pf, double rmin, double &sigma, double &tau)
-{
-  // cross-section S = pi R^2, its second moments I = pi R^4 / 4 (bending), J = 2 I (twisting)
-  const double area = MCA::PI * rmin * rmin, I = 0.25 * area * rmin * rmin;
-  sigma = pf.normal_elastic / area + pf.bending * rmin / I;
-  tau = pf.shear_elastic.norm() / area + pf.twisting * rmin / (2.0 * I);
-}
-
-// tension: sigma >= sigma_t; shear: tau >= c + max(0, -sigma_n) tan(phi)
-bool PairMCA::bond_strength_exceeded(const Coeffs &c, double tan_phi, double sigma, double tau)
-{
-  const double compression = MAX(0.0, -sigma);
-  return sigma >= c.sigma_t || tau >= c.cohesion + compression * tan_phi;
 }
 
 /* ----------------------------------------------------------------------
@@ -764,21 +786,69 @@ void PairMCA::average_over_clusters()
     weight[i] = volume(i);
     for (int d = 0; d < 6; d++) cluster_stress[i][d] = weight[i] * stress[i][d];
   }
-  for_each_neighbor_pair([&](int i, int j, int p) {
-    const int mi = pair_entry[2 * p];
-    if (mi < 0 || !avec->entry(i, mi).bonded()) return;
+  // bonded_pairs comes in the list's order of i: i's sums are kept here until i changes
+  double sum_i[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0}, weight_i = 0.0;
+  const size_t npairs = bonded_pairs.size();
+  for (size_t k = 0; k < npairs; k++) {
+    const int i = bonded_pairs[k].i, j = bonded_pairs[k].j;
     const double vi = volume(i), vj = volume(j);
-    for (int d = 0; d < 6; d++) cluster_stress[i][d] += vj * stress[j][d];
-    weight[i] += vj;
-    if (j >= nlocal) return;
-    for (int d = 0; d < 6; d++) cluster_stress[j][d] += vi * stress[i][d];
-    weight[j] += vi;
-  });
+    for (int d = 0; d < 6; d++) sum_i[d] += vj * stress[j][d];
+    weight_i += vj;
+    if (j < nlocal) {
+      for (int d = 0; d < 6; d++) cluster_stress[j][d] += vi * stress[i][d];
+      weight[j] += vi;
+    }
+    if (k + 1 == npairs || bonded_pairs[k + 1].i != i) {
+      for (int d = 0; d < 6; d++) cluster_stress[i][d] += sum_i[d], sum_i[d] = 0.0;
+      weight[i] += weight_i;
+      weight_i = 0.0;
+    }
+  }
   for (int i = 0; i < nlocal; i++)
     for (int d = 0; d < 6; d++) cluster_stress[i][d] /= weight[i];
   forward_stage = FORWARD_CLUSTER_STRESS;
   MCACompat::forward_comm_pair(comm, this);
   forward_stage = FORWARD_PRESSURE;
+}
+
+/* ----------------------------------------------------------------------
+   The safe (unbroken) side of either envelope is convex in stress space: the largest
+   principal stress and the Mohr-Coulomb function (1 + sin phi)/2 s_max - (1 - sin phi)/2 s_min
+   are convex functions of the tensor, and so is the Drucker-Prager equivalent stress (a norm of
+   the deviator plus the mean).  The mean of two tensors strictly inside is strictly inside: a
+   pair whose two automata are each inside the pair's own envelope cannot break, and only the
+   others need the pair's stress.  inside[i] holds that for every owned and ghost automaton
+   (ghosts: from their communicated tensors, so every rank decides alike).
+------------------------------------------------------------------------- */
+
+void PairMCA::mark_automata_inside()
+{
+  const int nall = atom->nlocal + atom->nghost;
+  const int *type = atom->type;
+  inside.assign(nall, 0);
+  for (int i = 0; i < nall; i++) {
+    const Coeffs &c = param[type[i]][type[i]];
+    if (c.failure != FAIL_STRESS && c.failure != FAIL_MOHR) continue;
+    const double *sigma = c.failure == FAIL_MOHR ? cluster_stress[i] : stress[i];
+    const FrictionAngle &f = friction_of(type[i], type[i]);
+    inside[i] = !pair_stress_exceeded(c, sigma, f.cos_phi, f.sin_phi);
+  }
+}
+
+// type pairs whose criterion is that of both types' own pairs (same kind and parameters)
+void PairMCA::find_shared_envelopes()
+{
+  const int n = atom->ntypes;
+  shared_envelope.assign((n + 1) * (n + 1), 0);
+  auto same = [](const Coeffs &a, const Coeffs &b) {
+    return a.failure == b.failure && a.sigma_t == b.sigma_t && a.cohesion == b.cohesion &&
+           a.phi == b.phi && a.sigma_c == b.sigma_c;
+  };
+  for (int i = 1; i <= n; i++)
+    for (int j = 1; j <= n; j++)
+      shared_envelope[i * (n + 1) + j] =
+          same(param[i][j], param[i][i]) && same(param[i][j], param[j][j]);
+  envelopes_stale = false;
 }
 
 void PairMCA::break_by_stress()
@@ -787,21 +857,26 @@ void PairMCA::break_by_stress()
   MCACompat::forward_comm_pair(comm, this);
   forward_stage = FORWARD_PRESSURE;
   if (fail_by_mohr) average_over_clusters();
+  if (envelopes_stale) find_shared_envelopes();
+  mark_automata_inside();
   const int *type = atom->type;
-  for_each_neighbor_pair([&](int i, int j, int p) {
-    const int mi = pair_entry[2 * p], mj = pair_entry[2 * p + 1];
-    if (mi < 0 || !avec->entry(i, mi).bonded()) return;
+  const int stride = atom->ntypes + 1;
+  for (const BondedPair &b : bonded_pairs) {
+    const int i = b.i, j = b.j;
+    const int shared = shared_envelope[type[i] * stride + type[j]];
+    if (shared && inside[i] && inside[j]) continue;
     const Coeffs &c = param[type[i]][type[j]];
-    if (c.failure != FAIL_STRESS && c.failure != FAIL_MOHR) return;
+    if (c.failure != FAIL_STRESS && c.failure != FAIL_MOHR) continue;
     double **automaton_stress = c.failure == FAIL_MOHR ? cluster_stress : stress;
     double pair_stress[6];
     for (int d = 0; d < 6; d++)
       pair_stress[d] = 0.5 * (automaton_stress[i][d] + automaton_stress[j][d]);
     const FrictionAngle &f = friction_of(type[i], type[j]);
-    if (!pair_stress_exceeded(c, pair_stress, f.cos_phi, f.sin_phi)) return;
+    if (!pair_stress_exceeded(c, pair_stress, f.cos_phi, f.sin_phi)) continue;
+    const int mi = pair_entry[2 * b.p], mj = pair_entry[2 * b.p + 1];
     avec->entry(i, mi).state |= Entry::BREAKING;    // breaks at the next force evaluation
     if (mj >= 0) avec->entry(j, mj).state |= Entry::BREAKING;
-  });
+  }
 }
 
 /* ----------------------------------------------------------------------

@@ -142,15 +142,18 @@ class PairMCA : public Pair {
   void allocate();
   void grow_peratom();
   template <typename Visit> void for_each_neighbor_pair(Visit &&visit);
+  template <typename Visit, typename Done> void for_each_neighbor_pair(Visit &&visit, Done &&done);
   void link_entries();
   void update_bond_states();
   void report_unseen_bond();
   void compute_pressures(int eflag);
   void compute_forces(int eflag, double dt);
-  void add_stress(int i, double lever, const Vec3 &n, const Vec3 &force);
-  // the largest normal and shear stresses on a bond's cross-section (forces and moments)
-  static void bond_stresses(const PairForce &pf, double rmin, double &sigma, double &tau);
-  static bool bond_strength_exceeded(const Coeffs &c, double tan_phi, double sigma, double tau);
+  static inline void add_moments(double *sigma_i, double q_i, double *sigma_j, double q_j,
+                                 const Vec3 &n, const Vec3 &force);
+  // break bond: the largest normal or shear stress on the bond's cross-section (forces and
+  // moments) reaches its strength
+  static inline bool bond_strength_exceeded(const Coeffs &c, double tan_phi, const PairForce &pf,
+                                            double rmin);
   // j's entry holds the histories of i's with the roles swapped: the opposite shear and
   // bending angles, the same twist (the integral of (w_j - w_i) . n_ij is that of
   // (w_i - w_j) . n_ji)
@@ -164,7 +167,17 @@ class PairMCA : public Pair {
   static bool pair_stress_exceeded(const Coeffs &c, const double *pair_stress, double cos_phi,
                                    double sin_phi);
   void average_over_clusters();
+  void mark_automata_inside();
+  void find_shared_envelopes();
   void break_by_stress();
+  // the bonded pairs of this step's force evaluation (break stress|mohr), neighbor pair index p
+  struct BondedPair {
+    int i, j, p;
+  };
+  std::vector<BondedPair> bonded_pairs;
+  std::vector<char> inside;                // per automaton: strictly inside its type's envelope
+  std::vector<char> shared_envelope;       // per type pair: its criterion is both types' own
+  bool envelopes_stale = true;             // coefficients changed since shared_envelope was made
   int fail_by_stress = 0;                  // 1 if any type pair uses break stress|mohr
   int fail_by_mohr = 0;                    // 1 if any type pair uses break mohr
   int forward_stage = FORWARD_PRESSURE;    // what the forward communication carries

@@ -164,3 +164,9 @@ if(MCA_PLUGIN_HOST_LMP AND NOT MCA_SANITIZE)
 elseif(NOT MCA_SANITIZE)
   message(STATUS "MCA_PLUGIN_HOST_LMP not set: plugin-load tests skipped")
 endif()
+
+# compute mca/bond/local and mca/fragment/atom: each bond one row on any number of ranks, the
+# elastic forces of a stretched bar, 2 fragments after a cut (bond_output.in states the values)
+foreach(np 1 2 4)
+  mca_add_cli_test(bond_output ${np} 0 "^bond output OK$" -in bond_output.in)
+endforeach()
