@@ -641,6 +641,23 @@ inline bool PairMCA::bond_strength_exceeded(const Coeffs &c, double tan_phi, con
 }
 
 /* ----------------------------------------------------------------------
+   torques of a pair: q_i n x F_t + M on i, q_j n x F_t - M on j (MCA::contact_torque and the
+   couple M), the cross product once; in scalars, not through an Eigen temporary (which costs
+   a store-forwarding stall when the compiler loads its scalar-stored parts as a vector)
+------------------------------------------------------------------------- */
+
+inline void PairMCA::add_torques(double *torque_i, double *torque_j, const PairGeometry &g,
+                                 const PairForce &pf)
+{
+  const Vec3 &n = g.n, &ft = pf.tangential;
+  const double cross[3] = {n[1] * ft[2] - n[2] * ft[1], n[2] * ft[0] - n[0] * ft[2],
+                           n[0] * ft[1] - n[1] * ft[0]};
+  for (int d = 0; d < 3; d++) torque_i[d] += g.q_i * cross[d] + pf.couple[d];
+  if (torque_j)
+    for (int d = 0; d < 3; d++) torque_j[d] += g.q_j * cross[d] - pf.couple[d];
+}
+
+/* ----------------------------------------------------------------------
    pass 2: forces and torques on the owned automata of every pair, contact bookkeeping
 ------------------------------------------------------------------------- */
 
@@ -696,11 +713,8 @@ void PairMCA::compute_forces(int eflag, double dt)
     if (bonded && fail_by_stress) bonded_pairs.push_back({i, j, p});
 
     add_to(f[i], pf.total);
-    add_to(torque[i], MCA::contact_torque(g.q_i, g.n, pf.tangential) + pf.couple);
-    if (j < nlocal) {
-      add_to(f[j], -pf.total);
-      add_to(torque[j], MCA::contact_torque(g.q_j, g.n, pf.tangential) - pf.couple);
-    }
+    if (j < nlocal) add_to(f[j], -pf.total);
+    add_torques(torque[i], j < nlocal ? torque[j] : nullptr, g, pf);
     if (stress_requested)
       add_moments(moment_i, g.q_i, j < nlocal ? stress[j] : nullptr, g.q_j, g.n, pf.total);
     if (evflag)

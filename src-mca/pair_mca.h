@@ -148,6 +148,8 @@ class PairMCA : public Pair {
   void report_unseen_bond();
   void compute_pressures(int eflag);
   void compute_forces(int eflag, double dt);
+  static inline void add_torques(double *torque_i, double *torque_j, const PairGeometry &g,
+                                 const PairForce &pf);
   static inline void add_moments(double *sigma_i, double q_i, double *sigma_j, double q_j,
                                  const Vec3 &n, const Vec3 &force);
   // break bond: the largest normal or shear stress on the bond's cross-section (forces and
