@@ -23,4 +23,4 @@ for np in 1 2; do
       np, mode, a, c * c * c, 1000 * p / s, 1000 * f / s, 1000 * k / s, k / f }'
 done
 echo "(per MD step; the fluid steps every 2 MD steps)"
-grep -m1 "model name" /proc/cpuinfo | sed 's/.*: /machine: /'
+. "$root/bench/machine.sh"; print_machine "$(dirname "${LMP:-$root/build/lmp_mca}")"

@@ -31,5 +31,5 @@ for name in "${names[@]}"; do
   awk -v t="${best[$name]}" -v s="${best[strain]}" -v name="$name" -v a="$atoms" -v n="$steps" \
     'BEGIN{printf "%-7s pair time %.3f s (%.1f ns per automaton-step), %.2f x the strain criterion\n", name, t, t/(a*n)*1e9, t/s}'
 done
-grep -m1 "model name" /proc/cpuinfo | sed 's/.*: /machine: /'
+. "$root/bench/machine.sh"; print_machine "$(dirname "${LMP:-$root/build/lmp_mca}")"
 echo "($atoms automata, $steps steps, 1 rank, fastest of $repeats)"

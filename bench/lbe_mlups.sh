@@ -7,4 +7,4 @@ set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 mpi=(mpiexec --oversubscribe); [ "$(id -u)" = 0 ] && mpi+=(--allow-run-as-root)
 "${mpi[@]}" -np 2 "$root/build/lbe_bench" "${1:-128}" "${2:-20}" "${3:-* * *}"
-grep -m1 "model name" /proc/cpuinfo | sed 's/.*: /machine: /'
+. "$root/bench/machine.sh"; print_machine "$(dirname "${LMP:-$root/build/lmp_mca}")"

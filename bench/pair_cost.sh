@@ -30,4 +30,4 @@ done
 awk -v a="${t[1,mca]}" -v b="${t[1,gran]}" 'BEGIN{printf "ratio mca/gran on 1 rank: %.2f\n", a/b}'
 awk -v a="${t[2,mca]}" -v b="${t[2,gran]}" 'BEGIN{printf "ratio mca/gran on 2 ranks: %.2f\n", a/b}'
 awk -v a="${t[1,mca]}" -v b="${t[2,mca]}" 'BEGIN{printf "parallel efficiency of mca on 2 ranks: %.0f %%\n", 100*a/(2*b)}'
-grep -m1 "model name" /proc/cpuinfo | sed 's/.*: /machine: /'
+. "$root/bench/machine.sh"; print_machine "$(dirname "${LMP:-$root/build/lmp_mca}")"
