@@ -180,6 +180,17 @@ install(DIRECTORY potentials/ DESTINATION ${CMAKE_INSTALL_DATADIR}/lammps-mca/po
 install(DIRECTORY examples/ DESTINATION ${CMAKE_INSTALL_DATADIR}/lammps-mca/examples)
 install(DIRECTORY doc/ DESTINATION ${CMAKE_INSTALL_DOCDIR})
 
+# Python: python/lammps_mca (LAMMPS's own Python module with the styles registered) in
+# build/python and in share/lammps-mca/python, each with the path of its liblammps_mca.so
+configure_file(python/lammps_mca/__init__.py ${CMAKE_BINARY_DIR}/python/lammps_mca/__init__.py
+               COPYONLY)
+file(GENERATE OUTPUT ${CMAKE_BINARY_DIR}/python/lammps_mca/_paths.py
+     CONTENT "# written by CMake: the liblammps_mca.so of this build\nLIBRARY = \"$<TARGET_FILE:lammps_mca>\"\n")
+file(GENERATE OUTPUT ${CMAKE_BINARY_DIR}/python-install/_paths.py
+     CONTENT "# written by CMake: the installed liblammps_mca.so\nLIBRARY = \"${CMAKE_INSTALL_FULL_LIBDIR}/$<TARGET_FILE_NAME:lammps_mca>\"\n")
+install(FILES python/lammps_mca/__init__.py ${CMAKE_BINARY_DIR}/python-install/_paths.py
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/lammps-mca/python/lammps_mca)
+
 # the Python of the analysis scripts (examples, calibration tool, cross-checks): the first
 # python3 on the search path that has numpy and matplotlib, so that a pyenv or virtual
 # environment without them is passed over (-D MCA_PYTHON=... picks one)

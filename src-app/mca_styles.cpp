@@ -103,3 +103,17 @@ bool MCAStyles::registered(LAMMPS *lmp)
   return lmp->atom && lmp->atom->avec_map->count("mca") && lmp->modify &&
          lmp->modify->fix_map->count("mca/bonds");
 }
+
+/* ----------------------------------------------------------------------
+   C entry point for other front ends (Python's ctypes: the lammps_mca module): registers the
+   styles in the LAMMPS instance of a library handle (lammps_open's, lammps.lammps().lmp), again
+   after `clear`.  Returns 1 if they were registered now, 0 if they already were.
+------------------------------------------------------------------------- */
+
+extern "C" __attribute__((visibility("default"))) int lammps_mca_register(void *handle)
+{
+  auto *lmp = static_cast<LAMMPS *>(handle);
+  if (MCAStyles::registered(lmp)) return 0;
+  MCAStyles::register_all(lmp);
+  return 1;
+}

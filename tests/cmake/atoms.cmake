@@ -172,3 +172,19 @@ foreach(np 1 2 4)
 endforeach()
 # lmp_mca -h lists the package's styles before LAMMPS's help (every entry of the style table)
 mca_add_cli_test(help_lists_styles 1 0 "^  compute  mca/fragment/atom    fragment ID" -h)
+
+# Python: an input through the lammps_mca module, compute mca/atom read with numpy (LAMMPS's
+# Python module, Debian's python3-lammps, drives the liblammps it was built for: only with that
+# LAMMPS version; not in the sanitizer build, whose libasan would have to be preloaded)
+execute_process(COMMAND ${Python3_EXECUTABLE} -c "import lammps; print(lammps.__version__)"
+                OUTPUT_VARIABLE _py_lammps OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(_py_lammps STREQUAL LAMMPS_VERSION AND NOT MCA_SANITIZE)    # ASan must be the first library
+  add_test(NAME python.lammps_mca
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_lammps_mca.py)
+  set_tests_properties(python.lammps_mca PROPERTIES TIMEOUT 60 LABELS "python;np1"
+                       PASS_REGULAR_EXPRESSION "lammps_mca python OK"
+                       ENVIRONMENT "${MCA_TEST_ENV};PYTHONPATH=${CMAKE_BINARY_DIR}/python")
+else()
+  message(STATUS "python.lammps_mca test skipped: LAMMPS's Python module is version "
+                 "'${_py_lammps}', this build's LAMMPS ${LAMMPS_VERSION} (Debian: python3-lammps)")
+endif()
