@@ -156,7 +156,12 @@ class FixLbeD3Q19 : public Fix {
   void sum_hydro_force();
   void update_totals();
   void reduce_totals(const double *partial, double umax2);
-  void gather_global(std::vector<double> &global);
+  // restart: the fluid in a file of its own (MPI-IO, global node order)
+  MPI_Datatype file_block_type() const;
+  void pack_nodes(std::vector<double> &mine) const;
+  void unpack_node(int i, int j, int k, const double *v);
+  void write_fluid_file(const std::string &name);
+  void read_fluid_file(const std::string &name);
   void write_vtk();
 };
 

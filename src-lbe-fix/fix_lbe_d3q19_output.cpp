@@ -14,12 +14,13 @@
 #include <algorithm>
 #include <cstdio>
 #include <string>
+#include <unistd.h>
 
 using namespace LAMMPS_NS;
 using D3Q19::Q;
 
 namespace {
-constexpr double RESTART_MAGIC = 19.0319;    // tags the fluid block of a restart file
+constexpr double RESTART_MAGIC = 19.0319;    // tags a restart block with the fluid inside
 }
 
 /* ---------------------------------------------------------------------- */
@@ -37,13 +38,48 @@ std::array<double, 3> FixLbeD3Q19::velocity(int i, int j, int k) const
 }
 
 /* ----------------------------------------------------------------------
-   restart: all populations (and the output fields) gathered on rank 0, global node order
+   restart: the fluid goes to a file of its own next to the restart file, NAME.lbe, written
+   and read by every rank with MPI-IO in global node order (each rank its own block: the
+   memory for I/O does not grow with the rank count, and any decomposition reads it); the
+   restart file holds the lattice size and the name.  Restart files of earlier versions, with
+   the fluid inside (gathered on rank 0), are still read.
+     NAME.lbe: 5 doubles (LBE_FILE_MAGIC, nx, ny, nz, values per node), then per node
+     (x fastest, z slowest) the Q populations, rho and u* (lattice units)
 ------------------------------------------------------------------------- */
 
-void FixLbeD3Q19::gather_global(std::vector<double> &global)
+namespace {
+constexpr double LBE_FILE_MAGIC = 19.0320;    // tags a fluid file (and its restart block)
+constexpr int PER_NODE = Q + 4;               // populations, rho, u*
+constexpr int FILE_HEADER = 5;
+
+// the file rank 0 writes the restart to (Linux: /proc/self/fd), "" if unknown
+std::string restart_file_name(FILE *fp)
 {
-  constexpr int PER_NODE = Q + 4;    // populations, rho, u*
-  std::vector<double> mine;
+  if (!fp) return "";
+  char link[64], path[4096];
+  snprintf(link, sizeof(link), "/proc/self/fd/%d", fileno(fp));
+  const ssize_t len = readlink(link, path, sizeof(path) - 1);
+  if (len <= 0) return "";
+  path[len] = '\0';
+  return path;
+}
+}    // namespace
+
+// this rank's block of the global node array in file order (subarray of nz x ny x nx*PER_NODE)
+MPI_Datatype FixLbeD3Q19::file_block_type() const
+{
+  const int sizes[3] = {global_cells[2], global_cells[1], global_cells[0] * PER_NODE};
+  const int subsizes[3] = {n[2], n[1], n[0] * PER_NODE};
+  const int starts[3] = {lo[2], lo[1], lo[0] * PER_NODE};
+  MPI_Datatype block;
+  MPI_Type_create_subarray(3, sizes, subsizes, starts, MPI_ORDER_C, MPI_DOUBLE, &block);
+  MPI_Type_commit(&block);
+  return block;
+}
+
+void FixLbeD3Q19::pack_nodes(std::vector<double> &mine) const
+{
+  mine.clear();
   mine.reserve(size_t(PER_NODE) * rho_node.size());
   for (int k = 0; k < n[2]; k++)
     for (int j = 0; j < n[1]; j++)
@@ -54,73 +90,132 @@ void FixLbeD3Q19::gather_global(std::vector<double> &global)
         mine.push_back(rho_node[node]);
         for (int d = 0; d < 3; d++) mine.push_back(u_node[d * rho_node.size() + node]);
       }
-  int block[6] = {lo[0], lo[1], lo[2], n[0], n[1], n[2]};
-  std::vector<int> blocks(6 * comm->nprocs), counts(comm->nprocs), displs(comm->nprocs);
-  MPI_Gather(block, 6, MPI_INT, blocks.data(), 6, MPI_INT, 0, world);
-  int count = int(mine.size());
-  MPI_Gather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, world);
-  std::vector<double> all;
-  if (comm->me == 0) {
-    for (int p = 0, off = 0; p < comm->nprocs; p++) displs[p] = off, off += counts[p];
-    all.resize(displs.back() + counts.back());
-  }
-  MPI_Gatherv(mine.data(), count, MPI_DOUBLE, all.data(), counts.data(), displs.data(), MPI_DOUBLE,
-              0, world);
-  if (comm->me != 0) return;
-  global.assign(size_t(PER_NODE) * global_cells[0] * global_cells[1] * global_cells[2], 0.0);
-  for (int p = 0; p < comm->nprocs; p++) {
-    const int *b = &blocks[6 * p];
-    size_t m = displs[p];
-    for (int k = 0; k < b[5]; k++)
-      for (int j = 0; j < b[4]; j++)
-        for (int i = 0; i < b[3]; i++) {
-          const size_t gnode =
-              (size_t(b[2] + k) * global_cells[1] + b[1] + j) * global_cells[0] + b[0] + i;
-          std::copy(&all[m], &all[m] + PER_NODE, &global[PER_NODE * gnode]);
-          m += PER_NODE;
-        }
-  }
+}
+
+// node values of (i, j, k) from v (PER_NODE values)
+void FixLbeD3Q19::unpack_node(int i, int j, int k, const double *v)
+{
+  const int c = cell(i, j, k);
+  const size_t node = node_index(i, j, k);
+  for (int q = 0; q < Q; q++) f[size_t(q) * ncell + c] = v[q];
+  rho_node[node] = v[Q];
+  for (int d = 0; d < 3; d++) u_node[d * rho_node.size() + node] = v[Q + 1 + d];
 }
 
 void FixLbeD3Q19::write_restart(FILE *fp)
 {
-  std::vector<double> global;
-  gather_global(global);
+  std::string name = restart_file_name(fp);
+  if (!name.empty()) name += ".lbe";
+  int length = int(name.size());
+  MPI_Bcast(&length, 1, MPI_INT, 0, world);
+  if (length == 0)
+    error->all(FLERR, "fix lbe_d3q19: cannot find the name of the restart file being written "
+                      "(needs Linux's /proc/self/fd) to write the fluid next to it");
+  name.resize(length);
+  MPI_Bcast(&name[0], length, MPI_CHAR, 0, world);
+  write_fluid_file(name);
   if (comm->me != 0) return;
-  const double header[5] = {RESTART_MAGIC, double(global_cells[0]), double(global_cells[1]),
-                            double(global_cells[2]), double(collision_trt)};
-  const size_t n_values = 5 + global.size();
-  if (n_values * sizeof(double) > size_t(MAXSMALLINT))
-    error->one(FLERR, "fix lbe_d3q19: fluid too large for a restart file ({} values)", n_values);
-  int size = int(n_values * sizeof(double));
+  // the block in the restart file: header, then the file name (its characters as doubles)
+  std::vector<double> block = {LBE_FILE_MAGIC,          double(global_cells[0]),
+                               double(global_cells[1]), double(global_cells[2]),
+                               double(collision_trt),   double(length)};
+  for (char ch : name) block.push_back(double(static_cast<unsigned char>(ch)));
+  const int size = int(block.size() * sizeof(double));
   fwrite(&size, sizeof(int), 1, fp);
-  fwrite(header, sizeof(double), 5, fp);
-  fwrite(global.data(), sizeof(double), global.size(), fp);
+  fwrite(block.data(), sizeof(double), block.size(), fp);
+}
+
+void FixLbeD3Q19::write_fluid_file(const std::string &name)
+{
+  MPI_File file;
+  if (MPI_File_open(world, name.c_str(), MPI_MODE_CREATE | MPI_MODE_WRONLY, MPI_INFO_NULL, &file) !=
+      MPI_SUCCESS)
+    error->all(FLERR, "fix lbe_d3q19: cannot open {} to write the fluid of the restart", name);
+  MPI_File_set_size(file, 0);
+  if (comm->me == 0) {
+    const double header[FILE_HEADER] = {LBE_FILE_MAGIC, double(global_cells[0]),
+                                        double(global_cells[1]), double(global_cells[2]),
+                                        double(PER_NODE)};
+    MPI_File_write_at(file, 0, header, FILE_HEADER, MPI_DOUBLE, MPI_STATUS_IGNORE);
+  }
+  std::vector<double> mine;
+  pack_nodes(mine);
+  MPI_Datatype block = file_block_type();
+  MPI_File_set_view(file, FILE_HEADER * sizeof(double), MPI_DOUBLE, block, "native", MPI_INFO_NULL);
+  const int status =
+      MPI_File_write_all(file, mine.data(), int(mine.size()), MPI_DOUBLE, MPI_STATUS_IGNORE);
+  MPI_Type_free(&block);
+  MPI_File_close(&file);
+  int failed = status != MPI_SUCCESS, any = 0;
+  MPI_Allreduce(&failed, &any, 1, MPI_INT, MPI_MAX, world);
+  if (any) error->all(FLERR, "fix lbe_d3q19: writing the fluid to {} failed", name);
+}
+
+void FixLbeD3Q19::read_fluid_file(const std::string &name)
+{
+  MPI_File file;
+  if (MPI_File_open(world, name.c_str(), MPI_MODE_RDONLY, MPI_INFO_NULL, &file) != MPI_SUCCESS)
+    error->all(FLERR,
+               "fix lbe_d3q19: cannot open the fluid file {} of the restart (it is written next "
+               "to the restart file, whose name it carries; keep the two together)",
+               name);
+  double header[FILE_HEADER] = {0.0};
+  MPI_File_read_at_all(file, 0, header, FILE_HEADER, MPI_DOUBLE, MPI_STATUS_IGNORE);
+  MPI_Offset bytes = 0;
+  MPI_File_get_size(file, &bytes);
+  const double expected =
+      (FILE_HEADER + double(PER_NODE) * global_cells[0] * global_cells[1] * global_cells[2]) *
+      sizeof(double);
+  if (header[0] != LBE_FILE_MAGIC || int(header[4]) != PER_NODE || double(bytes) != expected) {
+    MPI_File_close(&file);
+    error->all(FLERR,
+               "fix lbe_d3q19: {} is not the fluid file of this restart ({} bytes, {} "
+               "expected for {} x {} x {} nodes)",
+               name, (long long)bytes, expected, global_cells[0], global_cells[1], global_cells[2]);
+  }
+  std::vector<double> mine(size_t(PER_NODE) * n[0] * n[1] * n[2]);
+  MPI_Datatype block = file_block_type();
+  MPI_File_set_view(file, FILE_HEADER * sizeof(double), MPI_DOUBLE, block, "native", MPI_INFO_NULL);
+  MPI_File_read_all(file, mine.data(), int(mine.size()), MPI_DOUBLE, MPI_STATUS_IGNORE);
+  MPI_Type_free(&block);
+  MPI_File_close(&file);
+  size_t m = 0;
+  for (int k = 0; k < n[2]; k++)
+    for (int j = 0; j < n[1]; j++)
+      for (int i = 0; i < n[0]; i++, m += PER_NODE) unpack_node(i, j, k, &mine[m]);
 }
 
 void FixLbeD3Q19::restart(char *buf)
 {
-  constexpr int PER_NODE = Q + 4;
   const auto *values = reinterpret_cast<const double *>(buf);
-  if (values[0] != RESTART_MAGIC)
+  if (values[0] != LBE_FILE_MAGIC && values[0] != RESTART_MAGIC)
     error->all(FLERR, "fix lbe_d3q19: restart file does not hold lbe_d3q19 fluid data");
   for (int d = 0; d < 3; d++)
     if (int(values[1 + d]) != global_cells[d])
       error->all(FLERR, "fix lbe_d3q19: restart file has {} x {} x {} nodes, this fix {} x {} x {}",
                  int(values[1]), int(values[2]), int(values[3]), global_cells[0], global_cells[1],
                  global_cells[2]);
+  if (values[0] == LBE_FILE_MAGIC) {
+    std::string name(size_t(values[5]), ' ');
+    for (size_t c = 0; c < name.size(); c++) name[c] = char(int(values[6 + c]));
+    // written with the absolute path; moved together with the restart file: in the current
+    // directory
+    MPI_File probe;
+    if (MPI_File_open(world, name.c_str(), MPI_MODE_RDONLY, MPI_INFO_NULL, &probe) == MPI_SUCCESS)
+      MPI_File_close(&probe);
+    else
+      name = name.substr(name.find_last_of('/') + 1);
+    read_fluid_file(name);
+    return;
+  }
+  // earlier versions: every node's values in the restart file itself
   const double *global = values + 5;
   for (int k = 0; k < n[2]; k++)
     for (int j = 0; j < n[1]; j++)
       for (int i = 0; i < n[0]; i++) {
         const size_t gnode =
             (size_t(lo[2] + k) * global_cells[1] + lo[1] + j) * global_cells[0] + lo[0] + i;
-        const double *v = global + PER_NODE * gnode;
-        const int c = cell(i, j, k);
-        const size_t node = node_index(i, j, k);
-        for (int q = 0; q < Q; q++) f[size_t(q) * ncell + c] = v[q];
-        rho_node[node] = v[Q];
-        for (int d = 0; d < 3; d++) u_node[d * rho_node.size() + node] = v[Q + 1 + d];
+        unpack_node(i, j, k, global + PER_NODE * gnode);
       }
 }
 

@@ -370,5 +370,8 @@ TEST_F(FixLbeDecomposition, RestartContinuesBitForBit)
             "run 100 post no"});
   EXPECT_EQ(global_velocity(0), continuous);
   MPI_Barrier(MPI_COMM_WORLD);
-  if (me == 0) std::remove(file.c_str());
+  if (me == 0) {
+    std::remove(file.c_str());
+    std::remove((file + ".lbe").c_str());    // the fluid's file
+  }
 }

@@ -323,5 +323,8 @@ TEST_F(LbeDragCoupling, RestartContinuesBitForBit)
             "fix move all nve/sphere", "run 51 post no"});
   EXPECT_EQ(state(), continuous);
   MPI_Barrier(MPI_COMM_WORLD);
-  if (me == 0) std::remove(file.c_str());
+  if (me == 0) {
+    std::remove(file.c_str());
+    std::remove((file + ".lbe").c_str());    // the fluid's file
+  }
 }

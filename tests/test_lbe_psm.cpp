@@ -300,7 +300,10 @@ TEST_F(LbePsmFree, RestartContinuesBitForBit)
             "run 100 post no"});
   EXPECT_EQ(sphere_state(), continuous);
   MPI_Barrier(MPI_COMM_WORLD);
-  if (me == 0) std::remove(file.c_str());
+  if (me == 0) {
+    std::remove(file.c_str());
+    std::remove((file + ".lbe").c_str());    // the fluid's file
+  }
 }
 
 /* ----------------------------------------------------------------------

@@ -104,3 +104,12 @@ endforeach()
 mca_add_cli_test(lbe_box_change_warn 1 0
                  "^WARNING: fix lbe_d3q19: the box or its decomposition changed during the run .*[(]guard warn: the run goes on[)]"
                  -in lbe_box_change.in -var guard warn)
+
+# restart across rank counts: written on 2 ranks, continued on 1 and 4 exactly as unsplit runs
+# (the fluid file NAME.lbe in global node order, MPI-IO); without the file: a clear error
+add_test(NAME cli.lbe_restart_ranks
+         COMMAND ${CLI}/lbe_restart.sh ranks ${MPIEXEC_EXECUTABLE} ${MCA_MPIEXEC_FLAGS} --
+                 $<TARGET_FILE:lmp_mca>)
+set_tests_properties(cli.lbe_restart_ranks PROPERTIES PROCESSORS 4 TIMEOUT 120
+                     WORKING_DIRECTORY ${CLI} LABELS "cli;np4" ENVIRONMENT "${MCA_TEST_ENV}"
+                     PASS_REGULAR_EXPRESSION "lbe restart across rank counts OK")
