@@ -31,8 +31,8 @@ parser.add_argument("--clay-slow", help="data file of the unconfined clay test a
 parser.add_argument("--check-rate", type=float, metavar="TOL",
                     help="fail unless the two unconfined clay strengths agree to TOL (relative)")
 parser.add_argument("--check-sand", nargs=3, type=float, metavar=("PHI_LO", "PHI_HI", "C_MAX"),
-                    help="exit 1 unless the sand's phi is within [PHI_LO, PHI_HI] deg and its "
-                    "c below C_MAX [Pa]")
+                    help="exit 1 unless the sand's phi, of the straight fit and of the c' = 0 "
+                    "fit, is within [PHI_LO, PHI_HI] deg and the straight fit's c below C_MAX [Pa]")
 args = parser.parse_args()
 
 
@@ -52,7 +52,13 @@ def analyse(paths):
     sin_phi = (kp - 1.0) / (kp + 1.0)
     phi = np.degrees(np.arcsin(sin_phi))
     c = q_u * (1.0 - sin_phi) / (2.0 * np.cos(np.radians(phi)))
-    return dict(tests=tests, phi=phi, c=c, q_u=q_u, kp=kp)
+    # cohesionless reading (c' = 0, as for sands): sigma_1 = K_p sigma_3 fitted through the
+    # origin, and each test's secant angle sin(phi_s) = (sigma_1 - sigma_3)/(sigma_1 + sigma_3)
+    kp0 = float(np.sum(sigma1 * sigma3) / np.sum(sigma3 * sigma3)) if np.any(sigma3 > 0) else None
+    phi0 = np.degrees(np.arcsin((kp0 - 1.0) / (kp0 + 1.0))) if kp0 else None
+    secant = [np.degrees(np.arcsin((s1 - s3) / (s1 + s3))) if s3 > 0 else None
+              for s1, s3 in zip(sigma1, sigma3)]
+    return dict(tests=tests, phi=phi, c=c, q_u=q_u, kp=kp, kp0=kp0, phi0=phi0, secant=secant)
 
 
 materials = {name: analyse(paths) for name, paths in (("clay", args.clay), ("sand", args.sand))
@@ -67,6 +73,11 @@ for name, m in materials.items():
         lines.append(f"{name}: Mohr-Coulomb fit c = {m['c'] / 1e3:.2f} kPa, phi = "
                      f"{m['phi']:.1f} deg (sigma_1 = {m['q_u'] / 1e3:.2f} kPa + {m['kp']:.3f} "
                      "sigma_3)")
+        if name == "sand":
+            angles = " / ".join(f"{a:.1f}" for a in m["secant"] if a is not None)
+            lines.append(f"{name}: c' = 0 fit phi = {m['phi0']:.1f} deg (sigma_1 = {m['kp0']:.3f} "
+                         f"sigma_3); secant angles {angles} deg with rising sigma_3 (a curved "
+                         "envelope: the straight fit's intercept c)")
 # peak deviator stresses of the unconfined clay tests (sigma_3 = 0)
 unconfined = [t["q_f"] for t in materials.get("clay", {"tests": []})["tests"]
               if t["sigma3"] == 0.0]
@@ -105,6 +116,9 @@ for row, (name, m) in zip(axes, materials.items()):
         sigma_n = np.linspace(0.0, smax, 50)
         row[2].plot(sigma_n / 1e3, (m["c"] + sigma_n * np.tan(np.radians(m["phi"]))) / 1e3,
                     "k--", label=f"c = {m['c'] / 1e3:.1f} kPa, $\\phi$ = {m['phi']:.1f}$^\\circ$")
+        if name == "sand":
+            row[2].plot(sigma_n / 1e3, sigma_n * np.tan(np.radians(m["phi0"])) / 1e3, "k:",
+                        label=f"c' = 0, $\\phi$ = {m['phi0']:.1f}$^\\circ$")
         row[2].legend(loc="upper left")
     row[0].set(xlabel="axial strain [%]", ylabel="deviator stress q [kPa]", title=name)
     row[1].set(xlabel="axial strain [%]",
@@ -135,9 +149,11 @@ if args.check_rate:
 if args.check_sand and "sand" in materials:
     lo, hi, c_max = args.check_sand
     m = materials["sand"]
-    if m["phi"] is None or not lo <= m["phi"] <= hi or m["c"] > c_max:
-        failed.append(f"sand phi {m['phi']:.1f} deg, c {m['c']:.0f} Pa: expected phi in "
-                      f"[{lo:g}, {hi:g}], c <= {c_max:g} Pa")
+    if m["phi"] is None or not lo <= m["phi"] <= hi or m["c"] > c_max or \
+            not lo <= m["phi0"] <= hi:
+        failed.append(f"sand phi {m['phi']:.1f} deg, c {m['c']:.0f} Pa, c' = 0 phi "
+                      f"{m['phi0']:.1f} deg: expected both phi in [{lo:g}, {hi:g}], "
+                      f"c <= {c_max:g} Pa")
 for message in failed:
     print("CHECK FAILED:", message)
 raise SystemExit(1 if failed else 0)
