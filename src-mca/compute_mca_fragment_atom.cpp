@@ -9,13 +9,10 @@
 #include "atom.h"
 #include "atom_vec_mca.h"
 #include "comm.h"
-#include "domain.h"
 #include "error.h"
 #include "mca_compat.h"
 #include "memory.h"
 #include "update.h"
-
-#include <cmath>
 
 using namespace LAMMPS_NS;
 
