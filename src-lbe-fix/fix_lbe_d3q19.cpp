@@ -117,7 +117,7 @@ void FixLbeD3Q19::parse_arguments(int narg, char **arg)
     if (!used)
       error->all(FLERR,
                  "fix lbe_d3q19: unknown keyword '{}' (allowed: dx rho nu nevery force wall "
-                 "collision mach_max guard couple subcells pressure displace vtk)",
+                 "collision mach_max guard couple subcells pressure displace implicit vtk)",
                  arg[iarg]);
     iarg += used;
   }
@@ -217,7 +217,7 @@ int FixLbeD3Q19::parse_wall_keyword(int iarg, int narg, char **arg)
   return 6;
 }
 
-// couple none|psm|drag, subcells (psm), pressure and displace (drag)
+// couple none|psm|drag, subcells (psm), pressure, displace and implicit (drag)
 int FixLbeD3Q19::parse_coupling_keyword(int iarg, int narg, char **arg)
 {
   const std::string kw = arg[iarg];
@@ -229,8 +229,10 @@ int FixLbeD3Q19::parse_coupling_keyword(int iarg, int narg, char **arg)
       error->all(FLERR, "fix lbe_d3q19: couple must be none, psm or drag, got {}", arg[iarg + 1]);
     return 2;
   }
-  if (kw == "pressure" || kw == "displace") {
-    (kw == "pressure" ? drag_pressure : drag_displace) = keyword_yes_no(lmp, iarg, narg, arg);
+  if (kw == "pressure" || kw == "displace" || kw == "implicit") {
+    (kw == "pressure"   ? drag_pressure
+     : kw == "displace" ? drag_displace
+                        : drag_implicit) = keyword_yes_no(lmp, iarg, narg, arg);
     drag_only_keyword = kw;
     return 2;
   }
@@ -262,11 +264,12 @@ void FixLbeD3Q19::check_arguments()
   if (units.dx == 0.0 || rho0 == 0.0 || nu == 0.0)
     error->all(FLERR, "fix lbe_d3q19: dx, rho and nu are required");
   if (!drag_only_keyword.empty() && couple_mode != "drag")
-    error->all(FLERR,
-               "fix lbe_d3q19: keyword {} applies to couple drag only (couple psm resolves the "
-               "pressure on the automata's surfaces and moves the fluid out of the cells they "
-               "enter)",
-               drag_only_keyword);
+    error->all(FLERR, "fix lbe_d3q19: keyword {} applies to couple drag only ({})",
+               drag_only_keyword,
+               drag_only_keyword == "implicit"
+                   ? "the drag exchange of unresolved automata"
+                   : "couple psm resolves the pressure on the automata's surfaces and moves the "
+                     "fluid out of the cells they enter");
   if (!psm_only_keyword.empty() && couple_mode != "psm")
     error->all(FLERR,
                "fix lbe_d3q19: keyword {} applies to couple psm only (the sub-cells of the solid "
@@ -292,13 +295,15 @@ void FixLbeD3Q19::create_coupling()
   if (couple_mode == "psm")
     coupling = std::make_unique<LbeCouplingPSM>(lmp, *this, psm_subcells);
   else
-    coupling = std::make_unique<LbeCouplingDrag>(lmp, *this, drag_pressure, drag_displace);
+    coupling =
+        std::make_unique<LbeCouplingDrag>(lmp, *this, drag_pressure, drag_displace, drag_implicit);
   peratom_flag = 1;
-  size_peratom_cols = 6;
+  size_peratom_cols = HYDRO_COLS;
   peratom_freq = 1;
   comm_reverse = std::max(6, coupling->comm_reverse_size());
   comm_forward = coupling->comm_forward_size();
   restart_peratom = 1;
+  maxexchange = HYDRO_COLS;
   create_attribute = 1;
   grow_arrays(atom->nmax);
   atom->add_callback(Atom::GROW);
@@ -777,7 +782,7 @@ double FixLbeD3Q19::compute_vector(int i)
 
 void FixLbeD3Q19::grow_arrays(int nmax)
 {
-  memory->grow(hydro, nmax, 6, "lbe_d3q19:hydro");
+  memory->grow(hydro, nmax, HYDRO_COLS, "lbe_d3q19:hydro");
   for (int i = hydro_rows; i < nmax; i++) set_arrays(i);    // no force until the first step
   hydro_rows = std::max(hydro_rows, nmax);
   array_atom = hydro;
@@ -785,50 +790,52 @@ void FixLbeD3Q19::grow_arrays(int nmax)
 
 void FixLbeD3Q19::set_arrays(int i)
 {
-  for (int d = 0; d < 6; d++) hydro[i][d] = 0.0;
+  for (int d = 0; d < HYDRO_COLS; d++) hydro[i][d] = 0.0;
 }
 
 void FixLbeD3Q19::copy_arrays(int i, int j, int /*delflag*/)
 {
-  for (int d = 0; d < 6; d++) hydro[j][d] = hydro[i][d];
+  for (int d = 0; d < HYDRO_COLS; d++) hydro[j][d] = hydro[i][d];
 }
 
 int FixLbeD3Q19::pack_exchange(int i, double *buf)
 {
-  for (int d = 0; d < 6; d++) buf[d] = hydro[i][d];
-  return 6;
+  for (int d = 0; d < HYDRO_COLS; d++) buf[d] = hydro[i][d];
+  return HYDRO_COLS;
 }
 
 int FixLbeD3Q19::unpack_exchange(int nlocal, double *buf)
 {
-  for (int d = 0; d < 6; d++) hydro[nlocal][d] = buf[d];
-  return 6;
+  for (int d = 0; d < HYDRO_COLS; d++) hydro[nlocal][d] = buf[d];
+  return HYDRO_COLS;
 }
 
 int FixLbeD3Q19::pack_restart(int i, double *buf)
 {
-  buf[0] = 7;    // LAMMPS convention: the count of values, itself included
-  for (int d = 0; d < 6; d++) buf[1 + d] = hydro[i][d];
-  return 7;
+  buf[0] = 1 + HYDRO_COLS;    // LAMMPS convention: the count of values, itself included
+  for (int d = 0; d < HYDRO_COLS; d++) buf[1 + d] = hydro[i][d];
+  return 1 + HYDRO_COLS;
 }
 
+// restart files of earlier versions carry the 6 force and torque columns only
 void FixLbeD3Q19::unpack_restart(int nlocal, int nth)
 {
   double **extra = atom->extra;
   int m = 0;    // skip the values of the fixes stored before this one
   for (int k = 0; k < nth; k++) m += static_cast<int>(extra[nlocal][m]);
+  const int stored = std::min(static_cast<int>(extra[nlocal][m]) - 1, int(HYDRO_COLS));
   m++;
-  for (int d = 0; d < 6; d++) hydro[nlocal][d] = extra[nlocal][m++];
+  for (int d = 0; d < HYDRO_COLS; d++) hydro[nlocal][d] = d < stored ? extra[nlocal][m++] : 0.0;
 }
 
 int FixLbeD3Q19::maxsize_restart()
 {
-  return 7;
+  return 1 + HYDRO_COLS;
 }
 
 int FixLbeD3Q19::size_restart(int /*i*/)
 {
-  return 7;
+  return 1 + HYDRO_COLS;
 }
 
 int FixLbeD3Q19::pack_reverse_comm(int count, int first, double *buf)

@@ -95,7 +95,10 @@ class FixLbeD3Q19 : public Fix {
   // per-node external force density (physical units force/volume) the collision applies,
   // component d of node m at node_force[d * nodes() + m]; sized by a coupling that sets it
   std::vector<double> node_force;
-  // per atom (local + ghost): hydrodynamic force x y z and torque x y z of the last fluid step
+  // per atom (local + ghost): hydrodynamic force x y z and torque x y z of the last fluid
+  // step, then (couple drag) the pore pressure at the automaton's centre - gauge p - p0 and
+  // the excess over the hydrostatic pressure of the body force
+  static constexpr int HYDRO_COLS = 8;
   double **hydro = nullptr;
 
  private:
@@ -128,7 +131,8 @@ class FixLbeD3Q19 : public Fix {
   int psm_subcells = 6;     // couple psm: sub-cells per direction for the cell-sphere overlap
   int drag_pressure = 1;    // couple drag: pressure-gradient force -V_p grad p on automata
   int drag_displace = 0;    // couple drag: fluid volume displaced by the automata (-d eps/dt)
-  std::string drag_only_keyword;    // pressure or displace given (couple drag only)
+  int drag_implicit = 1;    // couple drag: free automata respond in the fluid's implicit drag
+  std::string drag_only_keyword;    // pressure, displace or implicit given (couple drag only)
   std::string psm_only_keyword;     // a psm-only keyword given (for the check)
   std::unique_ptr<LbeCoupling> coupling;
   int hydro_rows = 0;    // rows of hydro allocated

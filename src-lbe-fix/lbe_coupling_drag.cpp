@@ -11,6 +11,7 @@
 #include "fix_lbe_d3q19.h"
 #include "lbe_drag.h"
 #include "mca_compat.h"
+#include "modify.h"
 #include "neighbor.h"
 
 #include <algorithm>
@@ -24,8 +25,9 @@ constexpr double PI = 3.14159265358979323846;
 
 /* ---------------------------------------------------------------------- */
 
-LbeCouplingDrag::LbeCouplingDrag(LAMMPS *lmp, FixLbeD3Q19 &fix, bool pressure, bool displace)
-    : LbeCoupling(lmp, fix), pressure(pressure), displace(displace)
+LbeCouplingDrag::LbeCouplingDrag(LAMMPS *lmp, FixLbeD3Q19 &fix, bool pressure, bool displace,
+                                 bool implicit)
+    : LbeCoupling(lmp, fix), pressure(pressure), displace(displace), implicit(implicit)
 {
   fix.node_force.assign(3 * fix.nodes(), 0.0);
 }
@@ -49,6 +51,53 @@ void LbeCouplingDrag::check_setup()
                "{}{}; use comm_modify cutoff {}",
                comm->get_comm_cutoff(), wall_gradient ? "1.5 " : "", needed,
                wall_gradient ? " (pressure gradient next to a wall)" : "", needed);
+  find_free_automata();
+}
+
+/* ----------------------------------------------------------------------
+   implicit yes: the automata whose velocity answers their forces within a step - those a
+   per-atom time integrator moves (fix nve/sphere, nve, nvt, ...) unless a fix prescribes their
+   motion (move), joins them into bodies (rigid, poems) or holds them (setforce, freeze,
+   aveforce); the others (a fixed bed, a filter layer, a tool) keep the explicit exchange.
+   Forces that post_force fixes defined after this one add are not in v_pred
+------------------------------------------------------------------------- */
+
+void LbeCouplingDrag::find_free_automata()
+{
+  free_bits = held_bits = 0;
+  if (!implicit) return;
+  int self = 0;
+  for (int k = 0; k < modify->nfix; k++) {
+    const Fix *other = modify->fix[k];
+    if (other == &fix) self = k;
+    const std::string style = other->style;
+    bool holds = false;
+    for (const char *pattern : {"^move", "^rigid", "^poems", "^setforce", "^freeze", "^aveforce"})
+      holds = holds || utils::strmatch(style, pattern);
+    if (holds)
+      held_bits |= other->groupbit;
+    else if (other->time_integrate)
+      free_bits |= other->groupbit;
+  }
+  for (int k = self + 1; k < modify->nfix; k++) {
+    if (!(modify->fmask[k] & FixConst::POST_FORCE)) continue;
+    int shared = 0, shared_any = 0;
+    for (int i = 0; i < atom->nlocal && !shared; i++)
+      shared = responds(i) && (atom->mask[i] & modify->fix[k]->groupbit);
+    MPI_Allreduce(&shared, &shared_any, 1, MPI_INT, MPI_MAX, world);
+    if (shared_any && comm->me == 0)
+      error->warning(FLERR,
+                     "fix lbe_d3q19 couple drag implicit yes: fix {} ({}) is defined after fix {} "
+                     "and adds its forces later in each step, so the implicit drag does not "
+                     "see them (a settling automaton would lag behind its terminal velocity); "
+                     "define it before fix {}",
+                     modify->fix[k]->id, modify->fix[k]->style, fix.id, fix.id);
+  }
+}
+
+bool LbeCouplingDrag::responds(int i) const
+{
+  return (atom->mask[i] & free_bits) && !(atom->mask[i] & held_bits);
 }
 
 /* ----------------------------------------------------------------------
@@ -167,6 +216,7 @@ void LbeCouplingDrag::interpolate()
       at[0] += st.weights[m] * eps_node[st.nodes[m]];
       for (int d = 0; d < 3; d++)
         at[1 + d] += st.weights[m] * u_node[d * nodes + st.nodes[m]] * speed;
+      at[7] += st.weights[m] * rho_node[st.nodes[m]];
     }
     if (!pressure) continue;
     for (int d = 0; d < 3; d++) {
@@ -186,9 +236,11 @@ void LbeCouplingDrag::drag_coefficients(bool first)
   const double mu = fix.units.rho0 * fix.viscosity();
   // pressure gradient from grad rho (per dx, rho in units of rho0)
   const double pressure_scale = fix.units.pressure_gradient_from_lattice(D3Q19::CS2);
-  double **v = atom->v;
+  const double dt_f = fix.units.dt;
+  double **v = atom->v, **f = atom->f;
   cv.assign(atom->nmax, 0.0);
   fp.assign(3 * size_t(atom->nmax), 0.0);
+  dv.assign(3 * size_t(atom->nmax), 0.0);
   for (int i = 0; i < atom->nlocal; i++) {
     if (!(atom->mask[i] & fix.groupbit)) continue;
     const double *at = &interp[size_t(INTERP_WIDTH) * i];
@@ -201,6 +253,14 @@ void LbeCouplingDrag::drag_coefficients(bool first)
     const double d_p = 2.0 * atom->radius[i], volume = PI / 6.0 * d_p * d_p * d_p;
     cv[i] = LbeDrag::gidaspow_coefficient(eps, fix.units.rho0, mu, d_p, std::sqrt(w2)) * volume;
     for (int d = 0; d < 3; d++) fp[3 * i + d] = -volume * pressure_scale * at[4 + d];
+    pore_pressure(i, at[7]);
+    if (!responds(i)) continue;
+    // its response over the fluid step (header): c' = 2 m c / (2 m + c), v_pred = v +
+    // F dt_f / (2 m), F its forces of this step so far (pair, earlier fixes) and the pressure
+    // force
+    const double m = atom->rmass ? atom->rmass[i] : atom->mass[atom->type[i]];
+    cv[i] *= 2.0 * m / (2.0 * m + cv[i] * dt_f);
+    for (int d = 0; d < 3; d++) dv[3 * i + d] = 0.5 * (f[i][d] + fp[3 * i + d]) * dt_f / m;
   }
   if (first) check_response();
   comm_stage = STAGE_DRAG_COEFFICIENT;
@@ -225,7 +285,7 @@ void LbeCouplingDrag::node_drag_inputs()
       const double share = st.weights[m] * cv[i];
       sum[node] += share;
       for (int d = 0; d < 3; d++) {
-        cv_v[d * nodes + node] += share * v[i][d];
+        cv_v[d * nodes + node] += share * (v[i][d] + dv[3 * i + d]);
         reaction[d * nodes + node] -= st.weights[m] * fp[3 * i + d];
       }
     }
@@ -248,14 +308,36 @@ void LbeCouplingDrag::node_drag_inputs()
 }
 
 /* ----------------------------------------------------------------------
-   first fluid step of a run: the drag on the automata is explicit over a fluid step, so an
-   automaton must not relax to the fluid velocity within one: response time m / (C V_p) from
-   the drag law at its porosity (in dense beds Ergun's C is ~15 x Stokes's)
+   the pore pressure at automaton i's centre from its interpolated lattice density rho (units
+   of rho0): gauge p - p0 = c_s^2 rho0 (rho - 1) (dx/dt_f)^2, and its excess over the
+   hydrostatic pressure of the fluid's body force g through p0 at the box centre c,
+   p - p0 - rho0 g . (x - c)
+------------------------------------------------------------------------- */
+
+void LbeCouplingDrag::pore_pressure(int i, double rho)
+{
+  const double speed = fix.units.speed(), rho0 = fix.units.rho0;
+  const double gauge = D3Q19::CS2 * rho0 * speed * speed * (rho - 1.0);
+  const double *g = fix.body_acceleration();
+  double hydrostatic = 0.0;
+  for (int d = 0; d < 3; d++)
+    hydrostatic += rho0 * g[d] * (atom->x[i][d] - 0.5 * (domain->boxlo[d] + domain->boxhi[d]));
+  fix.hydro[i][6] = gauge;
+  fix.hydro[i][7] = gauge - hydrostatic;
+}
+
+/* ----------------------------------------------------------------------
+   first fluid step of a run, implicit no: the drag on the automata is explicit over a fluid
+   step, so an automaton must not relax to the fluid velocity within one: response time
+   m / (C V_p) from the drag law at its porosity (in dense beds Ergun's C is ~15 x Stokes's).
+   implicit yes: the automata that move freely respond in the implicit solve; held ones do not
+   move
 ------------------------------------------------------------------------- */
 
 void LbeCouplingDrag::check_response()
 {
   check_cell_filling();
+  if (implicit) return;
   double shortest = 1e300;
   for (int i = 0; i < atom->nlocal; i++)
     if ((atom->mask[i] & fix.groupbit) && atom->rmass && cv[i] > 0.0)
@@ -266,8 +348,8 @@ void LbeCouplingDrag::check_response()
     error->warning(FLERR,
                    "fix lbe_d3q19 couple drag: automaton response time m / (C V_p) = {:.4g} (drag "
                    "law at its porosity) is shorter than the fluid step {:.4g}: the drag on it is "
-                   "unstable; use a smaller nevery, or a tau closer to 1/2 (C V_p dt_f / m scales "
-                   "as tau - 1/2)",
+                   "unstable; use implicit yes, a smaller nevery, or a tau closer to 1/2 "
+                   "(C V_p dt_f / m scales as tau - 1/2)",
                    global_shortest, fix.units.dt);
 }
 
@@ -368,6 +450,7 @@ int LbeCouplingDrag::pack_forward_comm(int count, int *list, double *buf)
   for (int k = 0; k < count; k++) {
     buf[m++] = cv[list[k]];
     for (int d = 0; d < 3; d++) buf[m++] = fp[3 * size_t(list[k]) + d];
+    for (int d = 0; d < 3; d++) buf[m++] = dv[3 * size_t(list[k]) + d];
   }
   return m;
 }
@@ -378,6 +461,7 @@ void LbeCouplingDrag::unpack_forward_comm(int count, int first, double *buf)
   for (int i = first; i < first + count; i++) {
     cv[i] = buf[m++];
     for (int d = 0; d < 3; d++) fp[3 * size_t(i) + d] = buf[m++];
+    for (int d = 0; d < 3; d++) dv[3 * size_t(i) + d] = buf[m++];
   }
 }
 
@@ -385,8 +469,8 @@ void LbeCouplingDrag::unpack_forward_comm(int count, int first, double *buf)
 
 double LbeCouplingDrag::memory_usage() const
 {
-  const size_t doubles = cv.capacity() + fp.capacity() + interp.capacity() + eps_node.capacity() +
-                         cv_sum.capacity() + beta.capacity() + vbar.capacity() +
-                         drag_out.capacity() + source.capacity();
+  const size_t doubles = cv.capacity() + fp.capacity() + dv.capacity() + interp.capacity() +
+                         eps_node.capacity() + cv_sum.capacity() + beta.capacity() +
+                         vbar.capacity() + drag_out.capacity() + source.capacity();
   return double(doubles) * sizeof(double) + double(stencils.capacity()) * sizeof(Stencil);
 }

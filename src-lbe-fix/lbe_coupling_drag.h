@@ -13,7 +13,16 @@
         forward-communicated to its ghost copies;
      3. each node collects beta = sum w C V_p / dx^3 and the beta-weighted solid velocity
         vbar; the collision applies the drag -beta (u* / eps - vbar) implicitly
-        (lbe_d3q19_collision.h), so dense packings (beta dt >> rho) stay stable;
+        (lbe_d3q19_collision.h), so dense packings (beta dt >> rho) stay stable.  implicit yes
+        (default): an automaton that a per-atom integrator moves takes part in the implicit
+        solve with its own response.  The fluid's drag is taken at its mid-step velocity u*;
+        the automaton's mid-step velocity is v* = v + (J + F dt_f) / (2 m) (J the drag
+        impulse of the fluid step dt_f, F its other forces of this step, the pressure-gradient
+        force included), so J = c (u* - v*), c = C V_p dt_f, gives J = c' (u* - v_pred) with
+        c' = 2 m c / (2 m + c) and v_pred = v + F dt_f / (2 m): the node gets w c' / dt_f and
+        v_pred instead of w C V_p and v.  Exact in steady states (J = c (u* - v) when the
+        automaton keeps its velocity), and the impulse never exceeds 2 m |u* - v_pred|: the
+        slip of light automata is damped instead of overshooting;
      4. the drag each node applied is shared by its automata in proportion to w C V_p
         (partial sums reversed): the automata receive exactly the momentum the fluid lost.
    The lattice velocity u* is the superficial (Darcy) velocity, eps times the interstitial one
@@ -39,9 +48,9 @@ namespace LAMMPS_NS {
 
 class LbeCouplingDrag : public LbeCoupling {
  public:
-  LbeCouplingDrag(LAMMPS *lmp, FixLbeD3Q19 &fix, bool pressure, bool displace);
+  LbeCouplingDrag(LAMMPS *lmp, FixLbeD3Q19 &fix, bool pressure, bool displace, bool implicit);
   const char *name() const override { return "drag"; }
-  int comm_forward_size() const override { return 4; }
+  int comm_forward_size() const override { return 7; }
   int comm_reverse_size() const override { return INTERP_WIDTH; }
   void check_setup() override;
   void map(bool first) override;
@@ -55,15 +64,19 @@ class LbeCouplingDrag : public LbeCoupling {
 
  private:
   static constexpr double POROSITY_MIN = 0.1;    // drag law porosity floor
-  static constexpr int INTERP_WIDTH = 7;         // eps, u* x y z, grad rho x y z
+  static constexpr int INTERP_WIDTH = 8;         // eps, u* x y z, grad rho x y z, rho
   bool pressure;                                 // pressure-gradient force on the automata
   bool displace;                                 // fluid volume displaced by the automata
-  std::vector<double> cv;                        // C V_p per atom (local + ghost)
-  std::vector<double> fp;                        // -V_p grad p per atom, 3 each
-  std::vector<double> interp;                    // eps, u*, grad rho at atoms, 7 each
-  std::vector<double> eps_node, cv_sum;          // per owned node
-  std::vector<double> beta, vbar, drag_out;      // per owned node (kernel in/out)
-  std::vector<double> source;    // per owned node: mass displaced in (lattice units)
+  bool implicit;                                 // free automata in the implicit drag solve
+  int free_bits = 0;             // group bits of the per-atom time integrators (implicit yes)
+  int held_bits = 0;             // group bits of fixes that prescribe or hold the motion
+  std::vector<double> cv;        // C V_p per atom (local + ghost); implicit: c' / dt_f
+  std::vector<double> fp;        // -V_p grad p per atom, 3 each
+  std::vector<double> dv;        // implicit: F dt_f / (2 m) per atom, 3 each (v_pred = v + dv)
+  std::vector<double> interp;    // eps, u*, grad rho at atoms, 7 each
+  std::vector<double> eps_node, cv_sum;        // per owned node
+  std::vector<double> beta, vbar, drag_out;    // per owned node (kernel in/out)
+  std::vector<double> source;                  // per owned node: mass displaced in (lattice units)
   // each automaton's interpolation stencil of this fluid step (local + ghost; nodes -1 where
   // not owned, all -1 where it touches none of this rank's nodes): built once, used 4 times
   struct Stencil {
@@ -84,6 +97,9 @@ class LbeCouplingDrag : public LbeCoupling {
   void interpolate();
   void drag_coefficients(bool first);
   void node_drag_inputs();
+  void find_free_automata();
+  bool responds(int i) const;
+  void pore_pressure(int i, double rho);
   void check_response();
   void check_cell_filling();
   double min_raw_porosity = 1.0;    // this rank's lowest node porosity before the clamp at 0

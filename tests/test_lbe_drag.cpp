@@ -37,6 +37,23 @@ class LbeDragCoupling : public LbeCouplingTest {
               "comm_modify vel yes cutoff 1.16", "timestep 1.0",    // minimum: dx + skin/2
               "fix lb all lbe_d3q19 dx 1.0 rho 1.0 " + fix_args});
   }
+
+  // a dense bed (porosity 0.51) of light automata on a jittered simple cubic lattice,
+  // d = 0.6 dx, rho_s / rho_f = 3, in a periodic box, driven by a body force 1e-6 on the
+  // fluid; tau - 1/2 sets the drag coefficient in lattice units.  before: fixes defined first
+  void make_dense_bed(double tau, int nevery, const std::vector<std::string> &before,
+                      const std::string &fix_extra)
+  {
+    const double nu = (tau - 0.5) / (3.0 * nevery);    // dx = 1, dt_f = nevery
+    commands({"units lj", "atom_style sphere", "atom_modify map array", "boundary p p p",
+              "lattice sc " + num(13.0 * 13.0 * 13.0 / 512.0),
+              "region box block 0 8 0 8 0 8 units box", "create_box 1 box", "create_atoms 1 box",
+              "displace_atoms all random 0.1 0.1 0.1 9132 units box", "set type 1 diameter 0.6",
+              "set type 1 density 3.0", "comm_modify vel yes cutoff 2.0", "timestep 1.0"});
+    commands(before);
+    command("fix lb all lbe_d3q19 dx 1.0 rho 1.0 nu " + num(nu) + " nevery " +
+            std::to_string(nevery) + " force 1e-6 0 0 couple drag " + fix_extra);
+  }
 };
 
 // exact-difference forcing of the drag: the reported fluid momentum (u*: pre-collision + F/2)
@@ -99,6 +116,88 @@ TEST_F(LbeDragCoupling, DarcyPermeabilityOfAFixedBed)
                 eps, k, ergun, 100 * (k / ergun - 1), kozeny, 100 * (k / kozeny - 1));
     command("clear");
   }
+}
+
+// implicit yes (default): free automata in a dense bed, with a response time m / (C V_p) of
+// 0.03-0.1 fluid steps, driven by a body force on the fluid.  The explicit exchange (implicit
+// no) diverges there: at nevery 4 its Mach number after 100 steps is > 100 x the implicit one
+// (measured 0.049 against 1e-4; at nevery 1 the automata are lost within 60 steps).  Implicit:
+// stable for tau 0.55-1.5 and nevery 1 and 4, and
+//  - the momentum of fluid and automata is what the body force gave the fluid's volume,
+//    eps rho0 g V per fluid step: with the reported fluid momentum holding half of the last
+//    fluid step's impulses and the automata half an MD step of their new force, P = (n_f - 1/2)
+//    eps rho0 g V dt_f - F_h dt_f (N - 1) / (2 N) (F_h their hydrodynamic force, N = nevery),
+//    to round-off (1e-9 relative);
+//  - the automata move with the fluid: the slip m a / (C V_p) is 1e-4 of the velocity, so the
+//    fluid's momentum per volume of fluid equals rho0 times the automata's velocity; tolerance
+//    3 % (measured -1.1 % to +0.3 %: the trilinear porosity and velocity of the jittered bed)
+TEST_F(LbeDragCoupling, ImplicitDragKeepsADenseBedOfLightAutomataStable)
+{
+  const double g = 1e-6;
+  for (int nevery : {1, 4}) {
+    for (double tau : {0.55, 1.0, 1.5}) {
+      make_dense_bed(tau, nevery, {"fix move all nve/sphere"}, "");
+      const int steps = 800, fluid_steps = steps / nevery;
+      command("run " + std::to_string(steps) + " post no");
+      const double solid = lmp->atom->natoms * PI / 6.0 * 0.6 * 0.6 * 0.6;
+      const double volume = 512.0, eps = 1.0 - solid / volume, mass_s = 3.0 * solid;
+      const auto ps = sphere_momentum();
+      const double expected = (fluid_steps - 0.5) * eps * g * volume * nevery -
+                              vector(6) * nevery * (nevery - 1) / (2.0 * nevery);
+      EXPECT_NEAR((ps[0] + vector(1)) / expected, 1.0, 1e-9)
+          << "tau " << tau << " nevery " << nevery;
+      const double v_solid = ps[0] / mass_s, u_fluid = vector(1) / (eps * volume);
+      EXPECT_NEAR(u_fluid / v_solid, 1.0, 0.03) << "tau " << tau << " nevery " << nevery;
+      if (me == 0)
+        std::printf("[ info ] dense free bed, tau %.2f nevery %d: momentum %.12g (expected %.12g), "
+                    "fluid / automata velocity %.4f, Mach %.2e\n",
+                    tau, nevery, ps[0] + vector(1), expected, u_fluid / v_solid, vector(5));
+      command("clear");
+    }
+  }
+  // the same bed with the explicit exchange: growing within 100 steps
+  double mach[2];
+  for (int implicit : {0, 1}) {
+    make_dense_bed(1.0, 4, {"fix move all nve/sphere"},
+                   std::string("guard warn implicit ") + (implicit ? "yes" : "no"));
+    command("run 100 post no");
+    mach[implicit] = vector(5);
+    command("clear");
+  }
+  EXPECT_GT(mach[0], 100.0 * mach[1]) << "explicit " << mach[0] << ", implicit " << mach[1];
+}
+
+// implicit yes, automata held in place by their other forces: each tethered to its site by a
+// spring (fix spring/self, damped by fix viscous, both before fix lbe_d3q19 so that the implicit
+// solve sees them) in Darcy flow.  An automaton that keeps its velocity gets the fixed bed's
+// drag c (u* - v) in total, but its response term is spread over its 8 nodes by the weights
+// alone, not like the flow: the steady permeability exceeds that of the same bed not
+// integrated at all (explicit exchange, no motion) by an amount that grows with C V_p dt_f / m
+// (measured +1.2 % at tau 0.55, where C V_p dt_f / m ~ 2; +10 % at tau 1, +20 % at 1.5; +0.3 %
+// for a single automaton at tau 1).  Reference: the fixed bed within 2 % at tau 0.55, and
+// Ergun within 5 % as in the fixed-bed test.  (The explicit exchange on the tethered bed
+// diverges.)
+TEST_F(LbeDragCoupling, ImplicitDragOnTetheredAutomataKeepsTheFixedBedPermeability)
+{
+  if (nprocs > 1) GTEST_SKIP() << "steady state on one rank";
+  const double g = 1e-6, tau = 0.55, nu = (tau - 0.5) / 3.0;
+  double k[2];
+  for (int tethered : {0, 1}) {
+    const std::vector<std::string> held = {
+        "fix move all nve/sphere", "fix tether all spring/self 0.1", "fix damp all viscous 0.05"};
+    make_dense_bed(tau, 1, tethered ? held : std::vector<std::string>{}, "");
+    command("run 1500 post no");    // steady after 1000 steps (drag-dominated)
+    k[tethered] = permeability(nu, g);
+    command("clear");
+  }
+  const double eps = 1.0 - 2197 * PI / 6.0 * 0.216 / 512.0;
+  const double ergun = eps * eps * eps * 0.36 / (150.0 * (1.0 - eps) * (1.0 - eps));
+  EXPECT_NEAR(k[1] / k[0], 1.0, 0.02);
+  EXPECT_NEAR(k[1] / ergun, 1.0, 0.05);
+  if (me == 0)
+    std::printf(
+        "[ info ] tethered bed, tau 0.55: k = %.5g, fixed bed %.5g (%+.2f %%), Ergun %.5g\n", k[1],
+        k[0], 100 * (k[1] / k[0] - 1), ergun);
 }
 
 // Seepage through a bed layer with free fluid above (periodic column, drive g along z over
@@ -201,7 +300,24 @@ TEST_F(LbeDragCoupling, HydrostaticColumnGivesArchimedesBuoyancy)
       local_worst = std::max(local_worst, std::fabs(fz / (g * vp) - 1.0));
     }
     MPI_Allreduce(&local_worst, &worst, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
+    // pore pressure at each automaton (per-atom columns 7, 8): gauge p - p0 and its excess
+    // over the hydrostatic line through p0 at mid-height, rho0 g (8 - z) for gravity -g along
+    // z; at rest the excess is zero.  Tolerance 1e-3 rho0 g H: the lattice density profile is
+    // exponential, not linear, by (g H / c_s^2)^2 ~ 2e-7, and the acoustic transient is < 1e-4.
+    // Automata within half a cell of the wall take the first node's value (an error of up to
+    // rho0 g dx / 2 = 0.03 rho0 g H here): they are left out
+    double gauge_error = 0.0, excess = 0.0;
+    for (int i = 0; i < lmp->atom->nlocal; i++) {
+      const double *h = fluid()->array_atom[i], z = lmp->atom->x[i][2];
+      if (z < 0.5) continue;
+      gauge_error = std::max(gauge_error, std::fabs(h[6] - g * (8.0 - z)));
+      excess = std::max(excess, std::fabs(h[7]));
+    }
+    double errors[2] = {gauge_error, excess}, worst_errors[2];
+    MPI_Allreduce(errors, worst_errors, 2, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
     if (std::string(pressure) == "yes") {
+      EXPECT_LT(worst_errors[0], 1e-3 * g * 16.0) << "gauge pore pressure against rho0 g (8 - z)";
+      EXPECT_LT(worst_errors[1], 1e-3 * g * 16.0) << "excess pore pressure at rest";
       EXPECT_NEAR(vector(8) / archimedes, 1.0, 0.01);
       EXPECT_LT(worst, 0.01) << "largest deviation of one automaton from rho g V_p";
       EXPECT_LT(vector(5), 1e-8) << "fluid at rest (Mach; measured 2e-10)";
@@ -213,8 +329,9 @@ TEST_F(LbeDragCoupling, HydrostaticColumnGivesArchimedesBuoyancy)
     }
     if (me == 0)
       std::printf("[ info ] hydrostatic column, pressure %s: buoyancy %.6g = %.5f rho g V, "
-                  "worst automaton %.2e, Mach %.2e\n",
-                  pressure, vector(8), vector(8) / archimedes, worst, vector(5));
+                  "worst automaton %.2e, Mach %.2e, pore pressure error %.2e rho0 g H\n",
+                  pressure, vector(8), vector(8) / archimedes, worst, vector(5),
+                  worst_errors[0] / (g * 16.0));
     command("clear");
   }
 }

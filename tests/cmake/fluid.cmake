@@ -31,6 +31,7 @@ foreach(np 1 2)
       "args|dx 1.0 rho 1.0 nu 0.1 wall zlo wall zhi couple drag pressure maybe|pressure must be yes or no, got maybe"
       "args|dx 1.0 rho 1.0 nu 0.1 wall zlo wall zhi couple psm displace no|keyword displace applies to couple drag only"
       "args|dx 1.0 rho 1.0 nu 0.1 wall zlo wall zhi couple drag displace 1|displace must be yes or no, got 1"
+      "args|dx 1.0 rho 1.0 nu 0.1 wall zlo wall zhi couple psm implicit no|keyword implicit applies to couple drag only .the drag exchange of unresolved automata."
       "args|dx 1.0 rho 1.0 nu 0.1 mach_max 0|fix lbe_d3q19: mach_max must be a finite number > 0, got 0"
       "args|dx 1.0 rho 1.0 nu 0.1 guard maybe|fix lbe_d3q19: guard must be error or warn, got maybe"
       "args|dx 1.0 rho 1.0 nu 0.1 wall zlo wall zhi force v_nothing 0 0|variable nothing for force x does not exist"
@@ -50,7 +51,11 @@ foreach(np 1 2)
                    -in lbe_psm_case.in -var mode drag -var diam 3.0)
   mca_add_cli_test(lbe_drag_response ${np} 0
                    "WARNING: fix lbe_d3q19 couple drag: automaton response time m / [(]C V_p[)] = 0.13"
-                   -in lbe_psm_case.in -var mode drag -var diam 0.5)
+                   -in lbe_psm_case.in -var mode drag -var diam 0.5 -var extra "implicit no")
+  mca_add_cli_test(lbe_drag_late_force ${np} 0
+                   "WARNING: fix lbe_d3q19 couple drag implicit yes: fix push [(]addforce[)] is defined after fix lb"
+                   -in lbe_psm_case.in -var mode drag -var diam 0.5
+                   -var after "fix push all addforce 0 0 -1e-6")
   mca_add_cli_test(lbe_drag_cutoff ${np} 1
                    "${E}fix lbe_d3q19 couple drag: ghost cutoff 1 is less than dx [+] skin/2 = 1.15"
                    -in lbe_psm_case.in -var mode drag -var diam 0.5 -var comm "vel yes cutoff 1.0")
