@@ -5,6 +5,17 @@
 # (SMOKE_ENV, SMOKE_ARGS) without the check, in build/tests/DIR-smoke: every input script and
 # plot script of the example runs.  The sanitizer build runs only the smoke size (10x slower
 # there), as a memory/UB test, in its full tier.
+# the packing cache of examples/common/pack.lmp (-var pack_cache 1): packed once, kept, read
+# back identical on the next run; on 1 and 2 ranks
+foreach(np 1 2)
+  mca_launcher(${np} _launcher)
+  add_test(NAME cli.pack_cache.np${np}
+           COMMAND ${CLI}/pack_cache.sh np${np} ${_launcher} -- $<TARGET_FILE:lmp_mca>)
+  set_tests_properties(cli.pack_cache.np${np} PROPERTIES PROCESSORS ${np} TIMEOUT 120
+                       WORKING_DIRECTORY ${CLI} LABELS "cli;np${np}" ENVIRONMENT "${MCA_TEST_ENV}"
+                       PASS_REGULAR_EXPRESSION "pack cache OK")
+endforeach()
+
 macro(mca_by_build out normal sanitize)
   if(NOT MCA_SANITIZE)
     set(${out} "${normal}")
@@ -93,9 +104,10 @@ mca_add_example(example.tillage tillage "MCA_PLOT_ARGS='--check 0.6 1.25'"
 
 # seepage-induced failure (pair mca + fix lbe_d3q19 couple drag): the bonded layer's failure
 # load against the maximum tensile strain criterion with its measured constrained modulus and
-# the calibration tension test's strain at the peak (three packings, seeds 4711, 11, 22: +14.2,
+# the calibration tension test's strain at the peak (three packings, seeds 4711, 11, 22: +13.9,
 # +24.1, +8.7 %; a continuum estimate for a discrete network) and the cohesionless layer's heave
-# load against its submerged weight (Terzaghi; +7.9 %, +7.6 % for seeds 4711, 22): 30 %.
+# load against its submerged weight (Terzaghi; +9.1 %, +7.6 % for seeds 4711, 22; the seeds 11
+# and 22 measured with the explicit drag): 30 %.
 mca_add_example(example.seepage seepage "MCA_PLOT_ARGS='--check 0.3'"
                 "" "-var nx 3 -var nlayer 4 -var nh 9 -var ramp_time 0.02" 1800)
 
