@@ -3,8 +3,8 @@
 # examples/common/pack.lmp with -var pack_cache 1: the first run packs and keeps the packing in
 # the cache folder, the second reads it back instead of packing (its log says so) and leaves
 # the same automata - every Atoms line of write_data identical (positions to the last digit;
-# the order of the lines may differ) - and the same volume fraction and pressure; without the
-# cache nothing is written there.
+# the order of the lines may differ) - and the same volume fraction and pressure (to round-off);
+# without the cache nothing is written there.
 set -u
 tag=$1; shift
 . "$(dirname "$0")/launcher_args.sh"
@@ -29,8 +29,13 @@ grep -q "pack: read from $p.dir/pk1_" <<<"$second" || { echo "FAIL: not read bac
 [ "$(grep -c 'Loop time' <<<"$second")" = 1 ] || { echo "FAIL: the second run packed again"; exit 1; }
 [ "$(atoms $p.first.data)" = "$(atoms $p.second.data)" ] || { echo "FAIL: the packing read back differs"; exit 1; }
 [ "$(atoms $p.first.data)" = "$(atoms $p.off.data)" ] || { echo "FAIL: the cached run's packing differs from one without the cache"; exit 1; }
-[ "$(grep 'pack_cache.in:' <<<"$first")" = "$(grep 'pack_cache.in:' <<<"$second")" ] ||
-  { echo "FAIL: volume fraction or pressure differ"; grep 'pack_cache.in:' <<<"$first$second"; exit 1; }
+# the same volume fraction; the same pressure to round-off (the virial is summed over the
+# contacts in the order of the atoms, which read_data changes)
+read -r _ phi1 p1 <<<"$(grep 'pack_cache.in:' <<<"$first")"
+read -r _ phi2 p2 <<<"$(grep 'pack_cache.in:' <<<"$second")"
+awk -v a="$phi1" -v b="$phi2" -v p="$p1" -v q="$p2" \
+  'BEGIN { d = (p - q) / p; exit !(a == b && d < 1e-10 && d > -1e-10) }' ||
+  { echo "FAIL: volume fraction or pressure differ: $phi1 $p1 / $phi2 $p2"; exit 1; }
 echo "$(grep -c . <<<"$(atoms $p.first.data)") automata: packed, kept, read back identical"
 rm -rf $p.*
 echo "pack cache OK"
