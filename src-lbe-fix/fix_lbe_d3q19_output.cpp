@@ -151,14 +151,21 @@ void FixLbeD3Q19::write_fluid_file(const std::string &name)
   if (any) error->all(FLERR, "fix lbe_d3q19: writing the fluid to {} failed", name);
 }
 
-void FixLbeD3Q19::read_fluid_file(const std::string &name)
+// the fluid file of a restart: where it was written (its absolute path), else (moved together
+// with the restart file) in the current directory
+void FixLbeD3Q19::read_fluid_file(const std::string &written)
 {
   MPI_File file;
-  if (MPI_File_open(world, name.c_str(), MPI_MODE_RDONLY, MPI_INFO_NULL, &file) != MPI_SUCCESS)
-    error->all(FLERR,
-               "fix lbe_d3q19: cannot open the fluid file {} of the restart (it is written next "
-               "to the restart file, whose name it carries; keep the two together)",
-               name);
+  std::string name = written;
+  if (MPI_File_open(world, name.c_str(), MPI_MODE_RDONLY, MPI_INFO_NULL, &file) != MPI_SUCCESS) {
+    name = written.substr(written.find_last_of('/') + 1);
+    if (MPI_File_open(world, name.c_str(), MPI_MODE_RDONLY, MPI_INFO_NULL, &file) != MPI_SUCCESS)
+      error->all(FLERR,
+                 "fix lbe_d3q19: cannot open the fluid file {} of the restart, nor {} in the "
+                 "current directory (it is written next to the restart file, whose name it "
+                 "carries; keep the two together)",
+                 written, name);
+  }
   double header[FILE_HEADER] = {0.0};
   MPI_File_read_at_all(file, 0, header, FILE_HEADER, MPI_DOUBLE, MPI_STATUS_IGNORE);
   MPI_Offset bytes = 0;
@@ -198,13 +205,6 @@ void FixLbeD3Q19::restart(char *buf)
   if (values[0] == LBE_FILE_MAGIC) {
     std::string name(size_t(values[5]), ' ');
     for (size_t c = 0; c < name.size(); c++) name[c] = char(int(values[6 + c]));
-    // written with the absolute path; moved together with the restart file: in the current
-    // directory
-    MPI_File probe;
-    if (MPI_File_open(world, name.c_str(), MPI_MODE_RDONLY, MPI_INFO_NULL, &probe) == MPI_SUCCESS)
-      MPI_File_close(&probe);
-    else
-      name = name.substr(name.find_last_of('/') + 1);
     read_fluid_file(name);
     return;
   }
