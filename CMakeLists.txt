@@ -118,6 +118,7 @@ add_library(mca_automata OBJECT
   src-mca/compute_mca_bond_local.cpp
   src-mca/compute_mca_fragment_atom.cpp
   src-mca/fix_mca_bonds.cpp
+  src-mca/fix_mca_mesh.cpp
   src-mca/mca_bonds.cpp
   src-mca/pair_mca.cpp
   src-mca/pair_mca_coeff.cpp)

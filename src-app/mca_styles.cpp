@@ -13,6 +13,7 @@
 #include "force.h"
 #include "fix_lbe_d3q19.h"
 #include "fix_mca_bonds.h"
+#include "fix_mca_mesh.h"
 #include "input.h"
 #include "mca_compat.h"
 #include "lammps.h"
@@ -55,6 +56,8 @@ const MCAStyles::Entry style_table[] = {
      nullptr, nullptr, nullptr, &make_pair<PairMCA>, nullptr},
     {"fix", "mca/bonds", "data-file I/O of the MCA bond lists",
      nullptr, &make_fix<FixMCABonds>, nullptr, nullptr, nullptr},
+    {"fix", "mca/mesh", "STL tool with the MCA contact law",
+     nullptr, &make_fix<FixMCAMesh>, nullptr, nullptr, nullptr},
     {"fix", "lbe_d3q19", "D3Q19 lattice Boltzmann fluid",
      nullptr, &make_fix<FixLbeD3Q19>, nullptr, nullptr, nullptr},
     {"compute", "mca/atom", "bonds, damage, volume strain per automaton",
