@@ -209,6 +209,14 @@ if(MCA_PYTHON)
   find_package(Python3 COMPONENTS Interpreter)
 endif()
 
+# the HTML user guide (doc/, Sphinx: Debian python3-sphinx): cmake --build build --target doc
+find_program(SPHINX_BUILD sphinx-build DOC "Sphinx, for the HTML pages of doc/")
+if(SPHINX_BUILD)
+  add_custom_target(doc COMMAND ${SPHINX_BUILD} -q -b html ${CMAKE_CURRENT_SOURCE_DIR}/doc
+                                ${CMAKE_BINARY_DIR}/doc/html
+                    COMMENT "HTML pages in ${CMAKE_BINARY_DIR}/doc/html" VERBATIM)
+endif()
+
 if(MCA_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

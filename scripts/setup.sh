@@ -10,7 +10,8 @@ set -euo pipefail
 
 cache="${LAMMPS_MCA_CACHE:-$HOME/.cache/lammps-mca}"
 packages=(lammps liblammps-dev libopenmpi-dev openmpi-bin libeigen3-dev libgtest-dev googletest
-  cmake g++ make dpkg-dev xz-utils python3-numpy python3-matplotlib python3-lammps liggghts)
+  cmake g++ make dpkg-dev xz-utils python3-numpy python3-matplotlib python3-lammps python3-sphinx
+  liggghts)
 
 
 "$(dirname "$0")/apt-install-missing.sh" setup "${packages[@]}"

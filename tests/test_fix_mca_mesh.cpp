@@ -492,3 +492,54 @@ TEST_F(FixMCAMeshTest, BallRollingOnATurntableCirclesAtTheRollingRate)
   const double rate = omega * INERTIA / (INERTIA + MASS * d * d);
   EXPECT_NEAR(turned, rate * 2.0, 1e-3 * rate * 2.0);
 }
+
+/* ----------------------------------------------------------------------
+   peer code: LAMMPS's fix wall/gran hooke/history on a plane, the same sphere and impact.
+   Mapping: kn = k, gamma_n = eta_n / m (its dashpot is m gamma_n v_n for a wall), kt = g / R
+   (the mesh's shear spring 2g/(2R) on the slip), xmu = mu, no tangential damping (eta 0,
+   gamma_t 0).  Oblique impacts with spin, sticking (kt = 2/7 kn: the tangential and normal
+   periods equal) and sliding (mu 0.1).  The normal law is the same: v_z to 1e-9.  The lever arm
+   of the tangential force is the contact point's distance R - delta here and R in LAMMPS:
+   the changes of v_x and w_y agree to the largest delta/R (5e-4 here): tolerance 2e-3 of
+   the change.
+------------------------------------------------------------------------- */
+
+TEST_F(FixMCAMeshTest, ObliqueImpactsAgreeWithLammpsWallGranHookeHistory)
+{
+  const double k = 1e5, eta_n = 0.2 * std::sqrt(k * MASS), g = 2.0 / 7.0 * k * RADIUS;
+  const double dt = 2e-6;
+  struct Impact {
+    double vx, vz, wy, mu;
+    const char *what;
+  };
+  const Impact impacts[] = {{0.02, -0.1, 0.1, 0.5, "sticking"}, {0.1, -0.1, -0.3, 0.1, "sliding"}};
+  for (const Impact &im : impacts) {
+    std::array<double, 9> result[2];
+    for (int code = 0; code < 2; code++) {
+      command("clear");
+      const std::string velocity = "velocity all set " + num(im.vx) + " 0 " + num(im.vz);
+      const std::string spin = "set atom 1 omega 0 " + num(im.wy) + " 0";
+      if (code == 0) {
+        make_sphere(0.0, 0.0, 0.51,
+                    "k " + num(k) + " eps_max 0.01 eta_n " + num(eta_n) + " g " + num(g) + " mu " +
+                        num(im.mu));
+        command("fix wall all mca/mesh file " + stl(plate(2.0)) + " type 1");
+      } else {
+        commands({"units lj", "atom_style sphere", "atom_modify map array", "boundary f f f",
+                  "comm_modify vel yes", "region box block -3 3 -3 3 -2 3", "create_box 1 box",
+                  "create_atoms 1 single 0 0 0.51 units box", "set atom * diameter 1.0 density 1.0",
+                  "fix wall all wall/gran hooke/history " + num(k) + " " + num(g / RADIUS) + " " +
+                      num(eta_n / MASS) + " 0 " + num(im.mu) + " 0 zplane 0 NULL"});
+      }
+      commands({velocity, spin, "fix nve all nve/sphere", "timestep " + num(dt),
+                "run " + std::to_string(static_cast<int>(0.2 / -im.vz / dt))});
+      result[code] = state_of(1);
+    }
+    const auto &mesh = result[0], &wall = result[1];
+    EXPECT_NEAR(mesh[5], wall[5], 1e-9) << im.what;
+    EXPECT_NEAR(mesh[3], wall[3], 2e-3 * std::fabs(wall[3] - im.vx)) << im.what;
+    EXPECT_NEAR(mesh[7], wall[7], 2e-3 * std::fabs(wall[7] - im.wy)) << im.what;
+    EXPECT_GT(std::fabs(wall[3] - im.vx), 0.1 * std::fabs(im.vx)) << im.what;    // friction acted
+    EXPECT_GT(mesh[5], 0.5 * -im.vz) << im.what;                                 // it bounced
+  }
+}

@@ -4,3 +4,24 @@ mca_add_gtest(test_fix_mca_mesh test_fix_mca_mesh.cpp)
 set_tests_properties(test_fix_mca_mesh.np1 PROPERTIES FIXTURES_SETUP mca_mesh_row)
 set_tests_properties(test_fix_mca_mesh.np2 test_fix_mca_mesh.np4 PROPERTIES
                      FIXTURES_REQUIRED mca_mesh_row)
+
+# examples/tillage/make_blade.py: a curved blade of 8 facets along its profile, read back with
+# its vertices shared (2 x 9 along the two long edges)
+mca_add_cli_test(mesh_make_blade 1 0 "fix mca/mesh: 16 triangles, 18 vertices from tmp.blade.stl"
+                 -in mesh_case.in -var args "file tmp.blade.stl type 1" -var prepare
+                 "shell ../../examples/tillage/make_blade.py tmp.blade.stl --rake 60 --radius 0.04 --segments 8")
+# the tillage example with its blade as a mesh (-var tool mesh), at the smoke test's size
+mca_add_cli_test(tillage_mesh 1 0 "fix mca/mesh: 2 triangles, 4 vertices from tmp.tillage_mesh.blade.stl"
+                 -in ../../examples/tillage/in.tillage -var potfile ../../potentials/soil.mca
+                 -var common ../../examples/common -var nx 16 -var nz 8 -var ndepth 3 -var travel 2
+                 -var tool mesh -var prefix tmp.tillage_mesh)
+
+# the HTML user guide builds without a warning (broken references, unknown pages, bad markup)
+if(NOT SPHINX_BUILD)
+  message(FATAL_ERROR "the tests build the HTML pages: sphinx-build not found (Debian: "
+                      "python3-sphinx, installed by scripts/setup.sh)")
+endif()
+add_test(NAME doc.html COMMAND ${SPHINX_BUILD} -W --keep-going -q -b html -d
+                               ${CMAKE_CURRENT_BINARY_DIR}/doc-doctrees ${CMAKE_SOURCE_DIR}/doc
+                               ${CMAKE_CURRENT_BINARY_DIR}/doc-html)
+set_tests_properties(doc.html PROPERTIES TIMEOUT 300 LABELS "doc")
