@@ -494,17 +494,20 @@ TEST_F(FixMCAMeshTest, BallRollingOnATurntableCirclesAtTheRollingRate)
 }
 
 /* ----------------------------------------------------------------------
-   peer code: LAMMPS's fix wall/gran hooke/history on a plane, the same sphere and impact.
-   Mapping: kn = k, gamma_n = eta_n / m (its dashpot is m gamma_n v_n for a wall), kt = g / R
-   (the mesh's shear spring 2g/(2R) on the slip), xmu = mu, no tangential damping (eta 0,
-   gamma_t 0).  Oblique impacts with spin, sticking (kt = 2/7 kn: the tangential and normal
+   peer code: LAMMPS's fix wall/gran on a plane with the granular Hooke model (the linear
+   spring-dashpot with history), the same sphere and impact.  Mapping: hooke kn = k and
+   damping mass_velocity eta_n0 = eta_n / m (its dashpot is m eta_n0 v_n for a wall),
+   tangential linear_history kt = g / R (the mesh's shear spring 2g/(2R) on the slip) with
+   mu, no tangential damping (eta 0, x_gamma,t 0).  (Not the classic `wall/gran hooke/history`:
+   in LAMMPS 4 Feb 2025 it scales the tangential spring by the contact radius, unlike pair
+   gran/hooke/history and LAMMPS 29 Sep 2021; corrected later in LAMMPS, PR 5007.)  Oblique impacts with spin, sticking (kt = 2/7 kn: the tangential and normal
    periods equal) and sliding (mu 0.1).  The normal law is the same: v_z to 1e-9.  The lever arm
    of the tangential force is the contact point's distance R - delta here and R in LAMMPS:
    the changes of v_x and w_y agree to the largest delta/R (5e-4 here): tolerance 2e-3 of
    the change.
 ------------------------------------------------------------------------- */
 
-TEST_F(FixMCAMeshTest, ObliqueImpactsAgreeWithLammpsWallGranHookeHistory)
+TEST_F(FixMCAMeshTest, ObliqueImpactsAgreeWithLammpsWallGranHooke)
 {
   const double k = 1e5, eta_n = 0.2 * std::sqrt(k * MASS), g = 2.0 / 7.0 * k * RADIUS;
   const double dt = 2e-6;
@@ -528,8 +531,9 @@ TEST_F(FixMCAMeshTest, ObliqueImpactsAgreeWithLammpsWallGranHookeHistory)
         commands({"units lj", "atom_style sphere", "atom_modify map array", "boundary f f f",
                   "comm_modify vel yes", "region box block -3 3 -3 3 -2 3", "create_box 1 box",
                   "create_atoms 1 single 0 0 0.51 units box", "set atom * diameter 1.0 density 1.0",
-                  "fix wall all wall/gran hooke/history " + num(k) + " " + num(g / RADIUS) + " " +
-                      num(eta_n / MASS) + " 0 " + num(im.mu) + " 0 zplane 0 NULL"});
+                  "fix wall all wall/gran granular hooke " + num(k) + " " + num(eta_n / MASS) +
+                      " tangential linear_history " + num(g / RADIUS) + " 0 " + num(im.mu) +
+                      " damping mass_velocity zplane 0 NULL"});
       }
       commands({velocity, spin, "fix nve all nve/sphere", "timestep " + num(dt),
                 "run " + std::to_string(static_cast<int>(0.2 / -im.vz / dt))});
