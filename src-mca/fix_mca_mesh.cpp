@@ -426,9 +426,11 @@ bool FixMCAMesh::feature_is_nearest(const Contact &c, const std::vector<Contact>
   const auto local = MCA::feature_vertices(c.feature);
   const auto &tri = mesh.triangles[c.triangle];
   const int first = tri[local[0]], second = local[1] < 0 ? -1 : tri[local[1]];
-  const double margin = FEATURE_TOLERANCE * c.distance;
+  // strictly nearer: next to an edge the distances differ only at second order in the offset
+  // (a margin would keep both the face and the edge contact there); equal distances are the
+  // same point, merged by the caller
   for (const Contact &other : all) {
-    if (other.triangle == c.triangle || other.distance >= c.distance - margin) continue;
+    if (other.triangle == c.triangle || other.distance >= c.distance) continue;
     const auto &o = mesh.triangles[other.triangle];
     const bool has_first = o[0] == first || o[1] == first || o[2] == first;
     const bool has_second = second < 0 || o[0] == second || o[1] == second || o[2] == second;

@@ -229,6 +229,8 @@ TEST_F(FixMCAMeshTest, BounceOnAPlateIsTheLinearSpringDashpotWherEverItLands)
     const char *where;
   };
   const Landing landings[] = {{0.3, 0.3, plate(2.0), false, "shared edge of the plate"},
+                              {0.3 + 1e-6, 0.3, plate(2.0), false, "next to the shared edge"},
+                              {1e-6, -1e-6, fan(2.0), false, "next to the fan's vertex"},
                               {0.0, 0.0, fan(2.0), false, "vertex of six triangles"},
                               {1.0, 0.0, fan(2.0), false, "edge of the fan"},
                               {0.3, -0.4, plate(2.0), true, "binary STL"}};
@@ -500,43 +502,46 @@ TEST_F(FixMCAMeshTest, BallRollingOnATurntableCirclesAtTheRollingRate)
    tangential linear_history kt = g / R (the mesh's shear spring 2g/(2R) on the slip) with
    mu, no tangential damping (eta 0, x_gamma,t 0).  (Not the classic `wall/gran hooke/history`:
    in LAMMPS 4 Feb 2025 it scales the tangential spring by the contact radius, unlike pair
-   gran/hooke/history and LAMMPS 29 Sep 2021; corrected later in LAMMPS, PR 5007.)  Oblique impacts with spin, sticking (kt = 2/7 kn: the tangential and normal
-   periods equal) and sliding (mu 0.1).  The normal law is the same: v_z to 1e-9.  The lever arm
-   of the tangential force is the contact point's distance R - delta here and R in LAMMPS:
-   the changes of v_x and w_y agree to the largest delta/R (5e-4 here): tolerance 2e-3 of
-   the change.
+   gran/hooke/history and LAMMPS 29 Sep 2021; corrected later in LAMMPS, PR 5007.)  Oblique impacts
+with spin, sticking (kt = 2/7 kn: the tangential and normal periods equal) and sliding (mu 0.1). The
+normal law is the same: v_z to 1e-9.  The lever arm of the tangential force is the contact point's
+distance R - delta here and R in LAMMPS: the changes of v_x and w_y agree to the largest delta/R
+(5e-4 here): tolerance 2e-3 of the change.
 ------------------------------------------------------------------------- */
 
 TEST_F(FixMCAMeshTest, ObliqueImpactsAgreeWithLammpsWallGranHooke)
 {
   const double k = 1e5, eta_n = 0.2 * std::sqrt(k * MASS), g = 2.0 / 7.0 * k * RADIUS;
-  const double dt = 2e-6;
+  const double dt = 2e-6, contact_time = PI * std::sqrt(MASS / k);
   struct Impact {
     double vx, vz, wy, mu;
     const char *what;
   };
   const Impact impacts[] = {{0.02, -0.1, 0.1, 0.5, "sticking"}, {0.1, -0.1, -0.3, 0.1, "sliding"}};
   for (const Impact &im : impacts) {
+    // from 1e-4 above the plane to well after the contact
+    const int steps = static_cast<int>((1e-4 / -im.vz + 1.5 * contact_time) / dt);
     std::array<double, 9> result[2];
     for (int code = 0; code < 2; code++) {
       command("clear");
       const std::string velocity = "velocity all set " + num(im.vx) + " 0 " + num(im.vz);
       const std::string spin = "set atom 1 omega 0 " + num(im.wy) + " 0";
       if (code == 0) {
-        make_sphere(0.0, 0.0, 0.51,
+        make_sphere(0.0, 0.0, 0.5001,
                     "k " + num(k) + " eps_max 0.01 eta_n " + num(eta_n) + " g " + num(g) + " mu " +
                         num(im.mu));
         command("fix wall all mca/mesh file " + stl(plate(2.0)) + " type 1");
       } else {
         commands({"units lj", "atom_style sphere", "atom_modify map array", "boundary f f f",
                   "comm_modify vel yes", "region box block -3 3 -3 3 -2 3", "create_box 1 box",
-                  "create_atoms 1 single 0 0 0.51 units box", "set atom * diameter 1.0 density 1.0",
+                  "create_atoms 1 single 0 0 0.5001 units box",
+                  "set atom * diameter 1.0 density 1.0",
                   "fix wall all wall/gran granular hooke " + num(k) + " " + num(eta_n / MASS) +
                       " tangential linear_history " + num(g / RADIUS) + " 0 " + num(im.mu) +
                       " damping mass_velocity zplane 0 NULL"});
       }
       commands({velocity, spin, "fix nve all nve/sphere", "timestep " + num(dt),
-                "run " + std::to_string(static_cast<int>(0.2 / -im.vz / dt))});
+                "run " + std::to_string(steps)});
       result[code] = state_of(1);
     }
     const auto &mesh = result[0], &wall = result[1];
