@@ -25,3 +25,13 @@ add_test(NAME doc.html COMMAND ${SPHINX_BUILD} -W --keep-going -q -b html -d
                                ${CMAKE_CURRENT_BINARY_DIR}/doc-doctrees ${CMAKE_SOURCE_DIR}/doc
                                ${CMAKE_CURRENT_BINARY_DIR}/doc-html)
 set_tests_properties(doc.html PROPERTIES TIMEOUT 300 LABELS "doc")
+
+# the user guide's howto (doc/howto_first_soil.rst): its two inputs run as written, with their
+# own checks (platen force balance, modulus against the clay set, restart continuity)
+foreach(np 1 2)
+  mca_launcher(${np} _launcher)
+  add_test(NAME cli.howto.np${np} COMMAND ${CLI}/howto.sh np${np} ${_launcher} -- $<TARGET_FILE:lmp_mca>)
+  set_tests_properties(cli.howto.np${np} PROPERTIES PROCESSORS ${np} TIMEOUT 300
+                       WORKING_DIRECTORY ${CLI} LABELS "cli;np${np}" ENVIRONMENT "${MCA_TEST_ENV}"
+                       PASS_REGULAR_EXPRESSION "howto OK")
+endforeach()
