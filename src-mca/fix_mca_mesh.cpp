@@ -569,6 +569,31 @@ double FixMCAMesh::compute_vector(int n)
 }
 
 /* ----------------------------------------------------------------------
+   dump image ... fix ID type T1 T2: the mesh drawn with the automata (as triangles of the
+   colour of type T, edges of width T2); processor 0 hands over the whole mesh, the other
+   processors nothing (the image merges them)
+------------------------------------------------------------------------- */
+
+int FixMCAMesh::image(int *&kind, double **&values)
+{
+  constexpr int TRIANGLE = 2;    // LAMMPS dump image's object kinds: sphere, line, triangle
+  const int n = comm->me == 0 ? static_cast<int>(mesh.triangles.size()) : 0;
+  image_kind.assign(n, TRIANGLE);
+  image_values.resize(10 * static_cast<size_t>(n));
+  image_rows.resize(n);
+  for (int t = 0; t < n; t++) {
+    double *row = &image_values[10 * static_cast<size_t>(t)];
+    row[0] = mesh_type;
+    for (int k = 0; k < 3; k++)
+      for (int d = 0; d < 3; d++) row[1 + 3 * k + d] = vertices[mesh.triangles[t][k]][d];
+    image_rows[t] = row;
+  }
+  kind = image_kind.data();
+  values = image_rows.data();
+  return n;
+}
+
+/* ----------------------------------------------------------------------
    the mesh at its current position as a legacy VTK polydata file (ParaView, OVITO)
 ------------------------------------------------------------------------- */
 

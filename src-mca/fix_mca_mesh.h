@@ -39,6 +39,7 @@ class FixMCAMesh : public Fix {
   void setup(int) override;
   void post_force(int) override;
   double compute_vector(int) override;
+  int image(int *&, double **&) override;
   double memory_usage() override;
 
   void write_restart(FILE *) override;
@@ -88,6 +89,10 @@ class FixMCAMesh : public Fix {
   bigint vtk_last = -1;
 
   double **history = nullptr;    // per atom: HISTORY_COLS values
+  // dump image ... fix ID type: the triangles as LAMMPS draws them (kind, type, 3 vertices)
+  std::vector<int> image_kind;
+  std::vector<double> image_values;
+  std::vector<double *> image_rows;
 
   // force and torque on the mesh from this rank's automata; the global sum
   double mesh_load_local[6] = {0, 0, 0, 0, 0, 0};
