@@ -148,10 +148,10 @@ void FixMCAMesh::parse_arguments(int narg, char **arg)
   reference_offset = offset;
 }
 
-// move linear vx vy vz | move variable v_vx v_vy v_vz | move rotate px py pz ax ay az period P
+// move linear vx vy vz | move variable v_vx v_vy v_vz | move rotate px py pz ax ay az period P;
+// one translation and one rotation may be combined (the rotation axis moves with the mesh)
 int FixMCAMesh::parse_move(int iarg, int narg, char **arg)
 {
-  if (motion != MOVE_NONE) error->all(FLERR, "fix mca/mesh: keyword move given twice");
   if (iarg + 1 >= narg)
     error->all(FLERR, "fix mca/mesh: keyword move needs linear, variable or rotate");
   const std::string kind = arg[iarg + 1];
@@ -161,15 +161,21 @@ int FixMCAMesh::parse_move(int iarg, int narg, char **arg)
   auto number = [&](int k, const std::string &what) {
     return MCAInput::finite_number(FLERR, "fix mca/mesh: move " + kind + " " + what, arg[k], lmp);
   };
+  if ((kind == "linear" || kind == "variable") && translation != MOVE_NONE)
+    error->all(FLERR,
+               "fix mca/mesh: move {} after another translation (one move linear or "
+               "variable and one move rotate may be combined)",
+               kind);
+  if (kind == "rotate" && rotating) error->all(FLERR, "fix mca/mesh: move rotate given twice");
   if (kind == "linear") {
     need(3, "vx vy vz");
-    motion = MOVE_LINEAR;
+    translation = MOVE_LINEAR;
     for (int d = 0; d < 3; d++) velocity[d] = number(iarg + 2 + d, "velocity");
     return iarg + 5;
   }
   if (kind == "variable") {
     need(3, "three equal-style variables v_name (or NULL)");
-    motion = MOVE_VARIABLE;
+    translation = MOVE_VARIABLE;
     for (int d = 0; d < 3; d++) {
       const std::string name = arg[iarg + 2 + d];
       if (name == "NULL") continue;
@@ -181,7 +187,7 @@ int FixMCAMesh::parse_move(int iarg, int narg, char **arg)
   }
   if (kind == "rotate") {
     need(8, "px py pz ax ay az period P");
-    motion = MOVE_ROTATE;
+    rotating = true;
     for (int d = 0; d < 3; d++) axis_point[d] = number(iarg + 2 + d, "point");
     for (int d = 0; d < 3; d++) axis[d] = number(iarg + 5 + d, "axis");
     if (axis.norm() == 0.0) error->all(FLERR, "fix mca/mesh: move rotate axis must not be zero");
@@ -271,7 +277,7 @@ void FixMCAMesh::advance_motion()
   const double step = now > last_step ? (now - last_step) * update->dt : 0.0;
   last_step = now;
   elapsed += step;
-  if (motion != MOVE_VARIABLE) return;
+  if (translation != MOVE_VARIABLE) return;
   modify->clearstep_compute();
   for (int d = 0; d < 3; d++)
     velocity[d] = velocity_ivar[d] < 0 ? 0.0 : input->variable->compute_equal(velocity_ivar[d]);
@@ -281,30 +287,26 @@ void FixMCAMesh::advance_motion()
 
 void FixMCAMesh::place_mesh()
 {
+  // rotated about the axis through axis_point, then translated (the axis moves with the mesh)
+  if (translation == MOVE_LINEAR) displacement = velocity * elapsed;
+  const Eigen::AngleAxisd turn(rotating ? 2.0 * MCA::PI * elapsed / period : 0.0, axis);
   vertices.resize(mesh.vertices.size());
-  if (motion == MOVE_ROTATE) {
-    const Eigen::AngleAxisd turn(2.0 * MCA::PI * elapsed / period, axis);
-    for (size_t v = 0; v < vertices.size(); v++)
-      vertices[v] = axis_point + turn * (mesh.vertices[v] - axis_point);
-    origin_now = axis_point + turn * (origin - axis_point);
-    return;
-  }
-  if (motion == MOVE_LINEAR) displacement = velocity * elapsed;
-  for (size_t v = 0; v < vertices.size(); v++) vertices[v] = mesh.vertices[v] + displacement;
-  origin_now = origin + displacement;
+  for (size_t v = 0; v < vertices.size(); v++)
+    vertices[v] = axis_point + turn * (mesh.vertices[v] - axis_point) + displacement;
+  origin_now = axis_point + turn * (origin - axis_point) + displacement;
 }
 
-// velocity of the mesh's material point at x, and its angular velocity
+// velocity of the mesh's material point at x: the translation's plus Omega x (x - axis now)
 FixMCAMesh::Vec3 FixMCAMesh::surface_velocity(const Vec3 &x) const
 {
-  if (motion == MOVE_ROTATE) return mesh_spin().cross(x - axis_point);
-  if (motion == MOVE_NONE) return Vec3::Zero();
-  return velocity;
+  Vec3 u = translation == MOVE_NONE ? Vec3::Zero() : velocity;
+  if (rotating) u += mesh_spin().cross(x - (axis_point + displacement));
+  return u;
 }
 
 FixMCAMesh::Vec3 FixMCAMesh::mesh_spin() const
 {
-  return motion == MOVE_ROTATE ? Vec3(axis * (2.0 * MCA::PI / period)) : Vec3::Zero();
+  return rotating ? Vec3(axis * (2.0 * MCA::PI / period)) : Vec3::Zero();
 }
 
 /* ----------------------------------------------------------------------

@@ -22,8 +22,8 @@ namespace LAMMPS_NS {
 // A rigid triangle mesh (an STL tool) acting on the automata of the group with pair_style
 // mca's unbonded contact law of pair_coeff T, type(i) (doc/fix_mca_mesh.rst):
 //   fix ID group mca/mesh file F.stl type T [scale S] [offset dx dy dz]
-//       [move linear vx vy vz | move variable v_vx v_vy v_vz |
-//        move rotate px py pz ax ay az period P] [origin x y z] [vtk N file*.vtk]
+//       [move linear vx vy vz | move variable v_vx v_vy v_vz] [move rotate px py pz ax ay az
+//        period P] [origin x y z] [vtk N file*.vtk]
 // Every rank holds the whole mesh and moves it; the triangles near its sub-domain are binned
 // each step.  One contact per automaton and mesh patch: a contact on an edge or vertex counts
 // only where no triangle sharing it is nearer, and contacts at the same point count once.
@@ -62,13 +62,15 @@ class FixMCAMesh : public Fix {
 
  private:
   using Vec3 = MCA::Vec3;
-  enum Motion { MOVE_NONE, MOVE_LINEAR, MOVE_VARIABLE, MOVE_ROTATE };
+  enum Translation { MOVE_NONE, MOVE_LINEAR, MOVE_VARIABLE };
 
   std::string stl_file;
   int mesh_type;
   MCA::TriangleMesh mesh;        // reference position (scaled and offset)
   std::vector<Vec3> vertices;    // current position
-  Motion motion = MOVE_NONE;
+  // the motion: a translation and a rotation about an axis that moves with it, either or both
+  Translation translation = MOVE_NONE;
+  bool rotating = false;
   Vec3 velocity = Vec3::Zero();    // move linear; move variable: of the current step
   std::string velocity_var[3];     // move variable: equal-style variable names ("" = 0)
   int velocity_ivar[3] = {-1, -1, -1};

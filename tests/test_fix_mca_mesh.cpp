@@ -352,8 +352,9 @@ TEST_F(FixMCAMeshTest, RotatingPaddleConservesMomentumAndAngularMomentum)
 }
 
 /* ----------------------------------------------------------------------
-   after one period of `move rotate` (and after `move linear` for a time t) the mesh written
-   as VTK is the STL file's mesh turned by 2 pi (moved by V t), to the 10 digits printed
+   after one period of `move rotate` (and after `move linear` for a time t, and half a period
+   of both) the mesh written as VTK is the STL file's mesh turned by 2 pi (moved by V t;
+   turned by pi about the moving axis and moved), to the 10 digits printed
 ------------------------------------------------------------------------- */
 
 namespace {
@@ -381,11 +382,16 @@ TEST_F(FixMCAMeshTest, MeshFilesFollowTheMotion)
                 scratch("turn.*.vtk"),
             "fix slide all mca/mesh file " + file + " type 1 move linear 0.1 -0.2 0 vtk 5000 " +
                 scratch("slide.*.vtk"),
+            "fix both all mca/mesh file " + file +
+                " type 1 move linear 0.1 -0.2 0 move rotate 0 0 0 0 0 1 period 1 vtk 5000 " +
+                scratch("both.*.vtk"),
             "fix nve all nve/sphere", "timestep 1e-4", "run 5000"});
   if (me != 0) return;
   const auto start = vtk_points(scratch("turn.0.vtk")), half = vtk_points(scratch("turn.2500.vtk"));
   const auto end = vtk_points(scratch("turn.5000.vtk")),
              slid = vtk_points(scratch("slide.5000.vtk"));
+  const auto both = vtk_points(scratch("both.5000.vtk"));
+  ASSERT_EQ(both.size(), 3u);
   ASSERT_EQ(start.size(), 3u);
   ASSERT_EQ(end.size(), 3u);
   ASSERT_EQ(slid.size(), 3u);
@@ -398,6 +404,9 @@ TEST_F(FixMCAMeshTest, MeshFilesFollowTheMotion)
       EXPECT_NEAR(half[v][d], d == 2 ? reference : -reference, 1e-9);
       const double moved = paddle[0][3 * v + d] + 0.5 * (d == 0 ? 0.1 : d == 1 ? -0.2 : 0.0);
       EXPECT_NEAR(slid[v][d], moved, 1e-9);
+      // half a turn about the axis through the moving point: (x, y) -> (-x, -y), then moved
+      const double turned = d == 2 ? paddle[0][3 * v + d] : -paddle[0][3 * v + d];
+      EXPECT_NEAR(both[v][d], turned + 0.5 * (d == 0 ? 0.1 : d == 1 ? -0.2 : 0.0), 1e-9);
     }
 }
 
@@ -493,6 +502,26 @@ TEST_F(FixMCAMeshTest, BallRollingOnATurntableCirclesAtTheRollingRate)
   const double turned = std::atan2(a[3] * b[4] - a[4] * b[3], a[3] * b[3] + a[4] * b[4]);
   const double rate = omega * INERTIA / (INERTIA + MASS * d * d);
   EXPECT_NEAR(turned, rate * 2.0, 1e-3 * rate * 2.0);
+
+  // the same turntable carried along at V (move rotate + move linear: the axis moves with it),
+  // the ball starting with the table's velocity: the same motion relative to the table
+  // (Galilean invariance of the contact law; the axis' motion enters the surface velocity)
+  command("clear");
+  const double V = 0.3;
+  make_sphere(1.0, 0.0, d, "k " + num(K) + " eps_max 0.01 eta_n 10 mu 0.5 g 200 eta 2");
+  commands(
+      {"fix tool all mca/mesh file " + stl(plate(2.9)) + " type 1 move rotate 0 0 0 0 0 1 period " +
+           num(2.0 * PI / omega) + " move linear " + num(V) + " 0 0",
+       "velocity all set " + num(V) + " 0 0", "fix nve all nve/sphere",
+       "fix down all gravity " + num(gravity) + " vector 0 0 -1", "timestep 1e-4", "run 10000"});
+  const auto c = state_of(1);
+  command("run 20000");
+  const auto e = state_of(1);
+  for (int m : {3, 4}) {
+    EXPECT_NEAR(c[m] - (m == 3 ? V : 0.0), a[m], 1e-6 * speed_a) << "velocity " << m;
+    EXPECT_NEAR(e[m] - (m == 3 ? V : 0.0), b[m], 1e-6 * speed_a) << "velocity " << m;
+  }
+  EXPECT_NEAR(e[0] - V * 3.0, b[0], 1e-6);    // position relative to the table's axis
 }
 
 /* ----------------------------------------------------------------------

@@ -10,13 +10,14 @@ set_tests_properties(test_fix_mca_mesh.np2 test_fix_mca_mesh.np4 PROPERTIES
 mca_add_cli_test(mesh_make_blade 1 0 "fix mca/mesh: 16 triangles, 18 vertices from tmp.blade.stl"
                  -in mesh_case.in -var args "file tmp.blade.stl type 1" -var prepare
                  "shell ../../examples/tillage/make_blade.py tmp.blade.stl --rake 60 --radius 0.04 --segments 8")
-# the tillage example with its blade as a mesh (-var tool mesh), at the smoke test's size; its
-# side views draw the mesh (dump image ... fix mesh type), on one and two ranks
+# the tillage example with its blade as a mesh (-var tool mesh) on a small bed; its side views
+# draw the mesh (dump image ... fix mesh type), on one and two ranks (~6 s; 2-3 min sanitized)
 foreach(np 1 2)
   mca_add_cli_test(tillage_mesh ${np} 0 "fix mca/mesh: 2 triangles, 4 vertices from tmp.tillage_mesh_np${np}.blade.stl"
                    -in ../../examples/tillage/in.tillage -var potfile ../../potentials/soil.mca
-                   -var common ../../examples/common -var nx 16 -var nz 8 -var ndepth 3
-                   -var travel 2 -var tool mesh -var prefix tmp.tillage_mesh_np${np})
+                   -var common ../../examples/common -var nx 12 -var nz 6 -var ndepth 2
+                   -var travel 1 -var tool mesh -var prefix tmp.tillage_mesh_np${np})
+  set_tests_properties(cli.tillage_mesh.np${np} PROPERTIES TIMEOUT 150)
 endforeach()
 
 # the HTML user guide builds without a warning (broken references, unknown pages, bad markup)
