@@ -11,6 +11,13 @@ if(LIGGGHTS_EXECUTABLE)
     set_tests_properties(crosscheck.collisions.np${np} PROPERTIES PROCESSORS ${np} TIMEOUT 120
                          LABELS "crosscheck;np${np}" ENVIRONMENT "${MCA_TEST_ENV}")
   endforeach()
+  # fix mca/mesh against LIGGGHTS's mesh wall (fix mesh/surface + wall/gran): oblique impacts
+  # on an STL plate, inside a triangle and on the shared diagonal (tests/crosscheck/mesh_wall.py)
+  add_test(NAME crosscheck.mesh_wall.np1
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tests/crosscheck/mesh_wall.py
+                   --lmp-mca $<TARGET_FILE:lmp_mca> --liggghts ${LIGGGHTS_EXECUTABLE})
+  set_tests_properties(crosscheck.mesh_wall.np1 PROPERTIES TIMEOUT 120
+                       LABELS "crosscheck;np1" ENVIRONMENT "${MCA_TEST_ENV}")
   # settling bed of 1000 automata: packing fraction, coordination number, kinetic-energy decay
   # statistically equal to gran/hooke/history and LIGGGHTS over 4 seeds (12 runs, ~80 s of CPU;
   # tests/crosscheck/bed_README.md); not in the sanitizer build (too slow there)
