@@ -458,7 +458,7 @@ void FixMCAMesh::apply_contacts(int i, const std::vector<Contact> &contacts, dou
   const Vec3 w(atom->omega[i][0], atom->omega[i][1], atom->omega[i][2]);
   const Vec3 spin = mesh_spin();
   double *old = history[i];
-  const int nold = static_cast<int>(old[0]);
+  const int nold = std::min(std::max(static_cast<int>(old[0]), 0), int(MAX_CONTACTS));
   bool taken[MAX_CONTACTS] = {false};
   double slots[MAX_CONTACTS * SLOT];
 
@@ -649,7 +649,10 @@ void FixMCAMesh::restart(char *buf)
 
 void FixMCAMesh::grow_arrays(int nmax)
 {
+  const int before = history ? grown : 0;
   memory->grow(history, nmax, HISTORY_COLS, "mca/mesh:history");
+  for (int i = before; i < nmax; i++) history[i][0] = 0.0;    // rows never filled: no contacts
+  grown = std::max(before, nmax);
 }
 
 void FixMCAMesh::set_arrays(int i)

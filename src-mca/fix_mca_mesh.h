@@ -91,6 +91,7 @@ class FixMCAMesh : public Fix {
   bigint vtk_last = -1;
 
   double **history = nullptr;    // per atom: HISTORY_COLS values
+  int grown = 0;                 // rows of history allocated
   // dump image ... fix ID type: the triangles as LAMMPS draws them (kind, type, 3 vertices)
   std::vector<int> image_kind;
   std::vector<double> image_values;
