@@ -11,8 +11,13 @@ mca_add_cli_test(mesh_make_blade 1 0 "fix mca/mesh: 16 triangles, 18 vertices fr
                  -in mesh_case.in -var args "file tmp.blade.stl type 1" -var prepare
                  "shell ../../examples/tillage/make_blade.py tmp.blade.stl --rake 60 --radius 0.04 --segments 8")
 # the tillage example with its blade as a mesh (-var tool mesh) on a small bed; its side views
-# draw the mesh (dump image ... fix mesh type), on one and two ranks (~6 s; 2-3 min sanitized)
-foreach(np 1 2)
+# draw the mesh (dump image ... fix mesh type), on one and two ranks (~6 s); the sanitized build
+# runs one rank only (3 min there)
+set(_tillage_mesh_ranks 1 2)
+if(MCA_SANITIZE)
+  set(_tillage_mesh_ranks 1)
+endif()
+foreach(np ${_tillage_mesh_ranks})
   mca_add_cli_test(tillage_mesh ${np} 0 "fix mca/mesh: 2 triangles, 4 vertices from tmp.tillage_mesh_np${np}.blade.stl"
                    -in ../../examples/tillage/in.tillage -var potfile ../../potentials/soil.mca
                    -var common ../../examples/common -var nx 12 -var nz 6 -var ndepth 2
