@@ -310,22 +310,25 @@ FixMCAMesh::Vec3 FixMCAMesh::mesh_spin() const
 }
 
 /* ----------------------------------------------------------------------
-   bin the triangles that come within `reach` of this rank's automata (the box of their
-   centres, widened by reach): a triangle goes into every bin its box widened by reach
-   overlaps, so an automaton of radius <= reach finds all triangles it can touch in its own bin
+   bin the triangles that come within reach of this rank's automata (reach: their largest
+   radius; the box of their centres, widened by reach): a triangle goes into every bin its box
+   widened by reach overlaps, so each automaton finds all triangles it can touch in its own bin
 ------------------------------------------------------------------------- */
 
-void FixMCAMesh::bin_mesh(double reach)
+void FixMCAMesh::bin_mesh()
 {
   double **x = atom->x;
   const int *mask = atom->mask;
   Vec3 lo = Vec3::Constant(1e300), hi = Vec3::Constant(-1e300);
+  double reach = 0.0;    // the largest radius of this rank's automata of the group
   for (int i = 0; i < atom->nlocal; i++)
-    if (mask[i] & groupbit)
+    if (mask[i] & groupbit) {
+      reach = std::max(reach, atom->radius[i]);
       for (int d = 0; d < 3; d++) {
         lo[d] = std::min(lo[d], x[i][d]);
         hi[d] = std::max(hi[d], x[i][d]);
       }
+    }
   bin_start.assign(2, 0);
   nbin[0] = nbin[1] = nbin[2] = 1;
   bin_triangles.clear();
@@ -497,18 +500,9 @@ void FixMCAMesh::apply_contacts(int i, const std::vector<Contact> &contacts, dou
 
     // rolling friction (pair_style mca's, with R* = R of a sphere on a plane)
     Vec3 couple = Vec3::Zero();
-    if (c.mu_r > 0.0) {
-      MCA::rotate_history(rolling, n);
-      const Vec3 dw = spin - w;
-      rolling += (dw - dw.dot(n) * n) * dt;
-      const double k_roll = MCA::rolling_stiffness(c.mu_r, c.k, R);
-      couple = k_roll * rolling;
-      const double cap = c.mu_r * R * f_normal.norm(), moment = couple.norm();
-      if (moment > cap) {
-        couple *= cap / moment;
-        rolling = couple / k_roll;
-      }
-    }
+    if (c.mu_r > 0.0)
+      couple =
+          MCA::rolling_friction_couple(c.mu_r, c.k, R, f_normal.norm(), spin - w, n, dt, rolling);
     const Vec3 torque = MCA::contact_torque(ct.distance, n, f_tangential) + couple;
     force_sum += total;
     torque_sum += torque;
@@ -542,10 +536,7 @@ void FixMCAMesh::post_force(int /*vflag*/)
   place_mesh();
   const int nlocal = atom->nlocal;
   const int *mask = atom->mask;
-  double reach = 0.0;
-  for (int i = 0; i < nlocal; i++)
-    if (mask[i] & groupbit) reach = std::max(reach, atom->radius[i]);
-  bin_mesh(reach);
+  bin_mesh();
 
   const double dt = update->setupflag ? 0.0 : update->dt;
   std::fill(mesh_load_local, mesh_load_local + 6, 0.0);

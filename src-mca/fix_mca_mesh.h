@@ -118,7 +118,7 @@ class FixMCAMesh : public Fix {
   void place_mesh();
   Vec3 surface_velocity(const Vec3 &x) const;
   Vec3 mesh_spin() const;
-  void bin_mesh(double reach);
+  void bin_mesh();
   int bin_of(const Vec3 &x) const;
 
   struct Contact {

@@ -135,6 +135,26 @@ inline double rolling_stiffness(double mu_r, double k, double reff)
   return 2.25 * k * mu_r * mu_r * reff * reff;
 }
 
+// rolling friction of a contact (elastic-plastic spring, Ai et al. 2011): the tangential part of
+// the relative rotation (dw = w_j - w_i, rate over dt) is integrated into `rolling`, kept in
+// the tangent plane, and loads k_r = rolling_stiffness(mu_r, k, reff) up to the cap
+// mu_r reff |F_n|, where it slides (the history reset to the capped couple); returns the
+// couple on i
+inline Vec3 rolling_friction_couple(double mu_r, double k, double reff, double fn, const Vec3 &dw,
+                                    const Vec3 &n, double dt, Vec3 &rolling)
+{
+  rotate_history(rolling, n);
+  rolling += (dw - dw.dot(n) * n) * dt;
+  const double k_roll = rolling_stiffness(mu_r, k, reff);
+  Vec3 couple = k_roll * rolling;
+  const double cap = mu_r * reff * fn, moment = couple.norm();
+  if (moment > cap) {
+    couple *= cap / moment;
+    rolling = couple / k_roll;
+  }
+  return couple;
+}
+
 // mean stress, second invariant J2 of the deviator and von Mises stress sqrt(3 J2) of a
 // symmetric tensor (xx yy zz xy xz yz)
 inline double mean_stress(const double *s)

@@ -583,15 +583,7 @@ void PairMCA::rolling_couple(const Coeffs &c, const PairGeometry &g, double fn, 
                              PairForce &out) const
 {
   Vec3 rolling(e.rolling[0], e.rolling[1], e.rolling[2]);
-  MCA::rotate_history(rolling, g.n);
-  rolling += (g.dw - g.dw.dot(g.n) * g.n) * dt;
-  const double k_roll = MCA::rolling_stiffness(c.mu_r, c.k, g.reff);
-  out.couple = k_roll * rolling;
-  const double cap = c.mu_r * g.reff * fn, moment = out.couple.norm();
-  if (moment > cap) {
-    out.couple *= cap / moment;
-    rolling = out.couple / k_roll;
-  }
+  out.couple = MCA::rolling_friction_couple(c.mu_r, c.k, g.reff, fn, g.dw, g.n, dt, rolling);
   for (int d = 0; d < 3; d++) e.rolling[d] = rolling[d];
 }
 
