@@ -99,7 +99,7 @@ FixLbeD3Q19::~FixLbeD3Q19()
 
 int FixLbeD3Q19::setmask()
 {
-  return POST_FORCE;
+  return POST_FORCE | END_OF_STEP;
 }
 
 /* ----------------------------------------------------------------------
@@ -115,10 +115,11 @@ void FixLbeD3Q19::parse_arguments(int narg, char **arg)
     if (!used) used = parse_coupling_keyword(iarg, narg, arg);
     if (!used) used = parse_output_keyword(iarg, narg, arg);
     if (!used)
-      error->all(FLERR,
-                 "fix lbe_d3q19: unknown keyword '{}' (allowed: dx rho nu nevery force wall "
-                 "collision mach_max guard couple subcells pressure displace implicit vtk)",
-                 arg[iarg]);
+      error->all(
+          FLERR,
+          "fix lbe_d3q19: unknown keyword '{}' (allowed: dx rho nu nevery force wall "
+          "collision mach_max guard couple subcells pressure displace implicit drag_viscosity vtk)",
+          arg[iarg]);
     iarg += used;
   }
 }
@@ -217,7 +218,7 @@ int FixLbeD3Q19::parse_wall_keyword(int iarg, int narg, char **arg)
   return 6;
 }
 
-// couple none|psm|drag, subcells (psm), pressure, displace and implicit (drag)
+// couple none|psm|drag, subcells (psm), pressure, displace, implicit and drag_viscosity (drag)
 int FixLbeD3Q19::parse_coupling_keyword(int iarg, int narg, char **arg)
 {
   const std::string kw = arg[iarg];
@@ -233,6 +234,15 @@ int FixLbeD3Q19::parse_coupling_keyword(int iarg, int narg, char **arg)
     (kw == "pressure"   ? drag_pressure
      : kw == "displace" ? drag_displace
                         : drag_implicit) = keyword_yes_no(lmp, iarg, narg, arg);
+    drag_only_keyword = kw;
+    return 2;
+  }
+  if (kw == "drag_viscosity") {
+    if (iarg + 1 >= narg) error->all(FLERR, "fix lbe_d3q19: keyword drag_viscosity needs a value");
+    drag_viscosity =
+        MCAInput::finite_number(FLERR, "fix lbe_d3q19: drag_viscosity", arg[iarg + 1], lmp);
+    if (drag_viscosity <= 0.0)
+      error->all(FLERR, "fix lbe_d3q19: drag_viscosity must be > 0, got {}", arg[iarg + 1]);
     drag_only_keyword = kw;
     return 2;
   }
@@ -266,8 +276,9 @@ void FixLbeD3Q19::check_arguments()
   if (!drag_only_keyword.empty() && couple_mode != "drag")
     error->all(FLERR, "fix lbe_d3q19: keyword {} applies to couple drag only ({})",
                drag_only_keyword,
-               drag_only_keyword == "implicit"
-                   ? "the drag exchange of unresolved automata"
+               drag_only_keyword == "implicit" ? "the drag exchange of unresolved automata"
+               : drag_only_keyword == "drag_viscosity"
+                   ? "the drag law of unresolved automata"
                    : "couple psm resolves the pressure on the automata's surfaces and moves the "
                      "fluid out of the cells they enter");
   if (!psm_only_keyword.empty() && couple_mode != "psm")
@@ -295,8 +306,8 @@ void FixLbeD3Q19::create_coupling()
   if (couple_mode == "psm")
     coupling = std::make_unique<LbeCouplingPSM>(lmp, *this, psm_subcells);
   else
-    coupling =
-        std::make_unique<LbeCouplingDrag>(lmp, *this, drag_pressure, drag_displace, drag_implicit);
+    coupling = std::make_unique<LbeCouplingDrag>(lmp, *this, drag_pressure, drag_displace,
+                                                 drag_implicit, drag_viscosity);
   peratom_flag = 1;
   size_peratom_cols = HYDRO_COLS;
   peratom_freq = 1;
@@ -457,6 +468,7 @@ void FixLbeD3Q19::setup(int /*vflag*/)
   time_fluid = time_coupling = 0.0;
   mach_warned = guard_warned = box_warned = 0;
   fluid_steps_at_setup = fluid_steps;
+  vtk_due = 0;
   if (coupling) coupling->check_setup();    // here: the neighbor cutoffs are set after init()
   update_totals();
   if (coupling) apply_hydro();
@@ -518,8 +530,17 @@ void FixLbeD3Q19::step()
   time_fluid += t2 - t1;
   time_coupling += (t1 - t0) + (MPI_Wtime() - t2);
   fluid_steps++;
-  if (vtk_every && fluid_steps % vtk_every == 0) write_vtk();
+  if (vtk_every && fluid_steps % vtk_every == 0) vtk_due = 1;
   check_fluid();
+}
+
+// VTK output of a fluid step at the end of its MD step: the automata's velocities then are those
+// of the step's end, as dumps and thermo output see them
+void FixLbeD3Q19::end_of_step()
+{
+  if (!vtk_due) return;
+  vtk_due = 0;
+  write_vtk();
 }
 
 /* ----------------------------------------------------------------------

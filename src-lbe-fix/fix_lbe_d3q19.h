@@ -41,6 +41,7 @@ class FixLbeD3Q19 : public Fix {
   void init() override;
   void setup(int) override;
   void post_force(int) override;
+  void end_of_step() override;
   void post_run() override;
   double compute_vector(int) override;
   void write_restart(FILE *) override;
@@ -107,7 +108,10 @@ class FixLbeD3Q19 : public Fix {
   int body_ivar[3] = {-1, -1, -1};
   int vtk_every = 0;    // write VTK every this many fluid steps (0: never)
   std::string vtk_prefix;
-  bigint fluid_steps = 0;    // fluid steps done by this fix instance
+  int vtk_due = 0;                          // a fluid step of this MD step is to be written
+  int vtk_collection_started = 0;           // PREFIX.pvd read back (rank 0)
+  std::vector<std::string> vtk_datasets;    // its DataSet lines (rank 0)
+  bigint fluid_steps = 0;                   // fluid steps done by this fix instance
   bigint fluid_steps_at_setup = 0;
   double time_fluid = 0.0, time_coupling = 0.0;    // this run, seconds
   int collision_trt = 0;
@@ -128,10 +132,11 @@ class FixLbeD3Q19 : public Fix {
 
   // couple none|psm|drag and the options of the modes
   std::string couple_mode = "none";
-  int psm_subcells = 6;     // couple psm: sub-cells per direction for the cell-sphere overlap
-  int drag_pressure = 1;    // couple drag: pressure-gradient force -V_p grad p on automata
-  int drag_displace = 0;    // couple drag: fluid volume displaced by the automata (-d eps/dt)
-  int drag_implicit = 1;    // couple drag: free automata respond in the fluid's implicit drag
+  int psm_subcells = 6;           // couple psm: sub-cells per direction for the cell-sphere overlap
+  int drag_pressure = 1;          // couple drag: pressure-gradient force -V_p grad p on automata
+  int drag_displace = 0;          // couple drag: fluid volume displaced by the automata (-d eps/dt)
+  int drag_implicit = 1;          // couple drag: free automata respond in the fluid's implicit drag
+  double drag_viscosity = 0.0;    // couple drag: the drag law's viscosity (0: rho nu)
   std::string drag_only_keyword;    // pressure, displace or implicit given (couple drag only)
   std::string psm_only_keyword;     // a psm-only keyword given (for the check)
   std::unique_ptr<LbeCoupling> coupling;
@@ -167,6 +172,9 @@ class FixLbeD3Q19 : public Fix {
   void write_fluid_file(const std::string &name);
   void read_fluid_file(const std::string &name);
   void write_vtk();
+  void write_vtk_fluid(const std::string &base);
+  void write_vtk_automata(const std::string &base);
+  void write_vtk_collection(const std::string &base);
 };
 
 }    // namespace LAMMPS_NS

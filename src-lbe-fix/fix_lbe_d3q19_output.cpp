@@ -5,6 +5,7 @@
 
 #include "fix_lbe_d3q19.h"
 
+#include "atom.h"
 #include "comm.h"
 #include "domain.h"
 #include "error.h"
@@ -13,6 +14,8 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
+#include <functional>
 #include <string>
 #include <unistd.h>
 
@@ -230,19 +233,42 @@ double FixLbeD3Q19::memory_usage()
 }
 
 /* ----------------------------------------------------------------------
-   VTK XML image data: one piece per rank (PREFIX.STEP.RANK.vti) and the parallel header
-   PREFIX.STEP.pvti, cell data density and velocity u* in physical units
+   VTK output for ParaView, every vtk_every fluid steps, PREFIX.STEP.*:
+   - the fluid: XML image data, one piece per rank (PREFIX.STEP.RANK.vti) and the parallel
+     header PREFIX.STEP.pvti, cell data density and velocity u* in physical units;
+   - the automata of the fix's group: XML poly data (points with vertices), one piece per rank
+     (PREFIX.STEP.automata.RANK.vtp) and PREFIX.STEP.automata.pvtp, point data id, type, radius,
+     velocity and the fix's per-atom values (hydrodynamic force, pore pressures);
+   - the collection PREFIX.pvd: every output so far at its time step, the fluid as part 0
+     and the automata as part 1 (ParaView opens both, in step, from this one file)
 ------------------------------------------------------------------------- */
+
+namespace {
+// "first[0] first[0]+count[0] ..." of a VTK extent
+std::string vtk_extent(const int *first, const int *count)
+{
+  return fmt::format("{} {} {} {} {} {}", first[0], first[0] + count[0], first[1],
+                     first[1] + count[1], first[2], first[2] + count[2]);
+}
+
+std::string file_stem(const std::string &path)
+{
+  return path.substr(path.find_last_of('/') + 1);
+}
+}    // namespace
 
 void FixLbeD3Q19::write_vtk()
 {
   const std::string base = vtk_prefix + "." + std::to_string(update->ntimestep);
-  auto extent = [&](const int *first, const int *count) {
-    return fmt::format("{} {} {} {} {} {}", first[0], first[0] + count[0], first[1],
-                       first[1] + count[1], first[2], first[2] + count[2]);
-  };
+  write_vtk_fluid(base);
+  write_vtk_automata(base);
+  if (comm->me == 0) write_vtk_collection(base);
+}
+
+void FixLbeD3Q19::write_vtk_fluid(const std::string &base)
+{
   const int zero[3] = {0, 0, 0};
-  const std::string whole = extent(zero, global_cells);
+  const std::string whole = vtk_extent(zero, global_cells);
   const std::string geometry =
       fmt::format("Origin=\"{} {} {}\" Spacing=\"{} {} {}\"", domain->boxlo[0], domain->boxlo[1],
                   domain->boxlo[2], units.dx, units.dx, units.dx);
@@ -251,7 +277,7 @@ void FixLbeD3Q19::write_vtk()
   if (!fp) error->one(FLERR, "fix lbe_d3q19: cannot write VTK file {}", piece_file);
   fprintf(fp, "<?xml version=\"1.0\"?>\n<VTKFile type=\"ImageData\" version=\"0.1\">\n");
   fprintf(fp, "<ImageData WholeExtent=\"%s\" %s>\n<Piece Extent=\"%s\">\n<CellData>\n",
-          whole.c_str(), geometry.c_str(), extent(lo, n).c_str());
+          whole.c_str(), geometry.c_str(), vtk_extent(lo, n).c_str());
   fprintf(fp, "<DataArray type=\"Float64\" Name=\"density\" format=\"ascii\">\n");
   for (size_t node = 0; node < rho_node.size(); node++)
     fprintf(fp, "%.10g\n", rho_node[node] * rho0);
@@ -276,10 +302,124 @@ void FixLbeD3Q19::write_vtk()
           geometry.c_str());
   fprintf(fp, "<PDataArray type=\"Float64\" Name=\"density\"/>\n<PDataArray type=\"Float64\" "
               "Name=\"velocity\" NumberOfComponents=\"3\"/>\n</PCellData>\n");
-  const std::string stem = base.substr(base.find_last_of('/') + 1);
+  const std::string stem = file_stem(base);
   for (int p = 0; p < comm->nprocs; p++)
     fprintf(fp, "<Piece Extent=\"%s\" Source=\"%s.%d.vti\"/>\n",
-            extent(&blocks[6 * p], &blocks[6 * p + 3]).c_str(), stem.c_str(), p);
+            vtk_extent(&blocks[6 * p], &blocks[6 * p + 3]).c_str(), stem.c_str(), p);
   fprintf(fp, "</PImageData>\n</VTKFile>\n");
+  fclose(fp);
+}
+
+// the point data arrays of the automata: name, components, value of local atom i
+namespace {
+struct AutomatonField {
+  const char *name, *type;
+  int components;
+  std::function<void(int, double *)> value;
+};
+}    // namespace
+
+void FixLbeD3Q19::write_vtk_automata(const std::string &base)
+{
+  const int nlocal = atom->nlocal;
+  std::vector<int> mine;
+  for (int i = 0; i < nlocal; i++)
+    if (atom->mask[i] & groupbit) mine.push_back(i);
+  const double *const *x = atom->x, *const *v = atom->v;
+  std::vector<AutomatonField> fields = {
+      {"id", "Int64", 1, [&](int i, double *out) { out[0] = double(atom->tag[i]); }},
+      {"type", "Int32", 1, [&](int i, double *out) { out[0] = atom->type[i]; }},
+      {"velocity", "Float64", 3, [&](int i, double *out) { std::copy(v[i], v[i] + 3, out); }},
+      {"hydro_force", "Float64", 3,
+       [&](int i, double *out) { std::copy(hydro[i], hydro[i] + 3, out); }},
+      {"hydro_torque", "Float64", 3,
+       [&](int i, double *out) { std::copy(hydro[i] + 3, hydro[i] + 6, out); }},
+      {"pore_pressure", "Float64", 1, [&](int i, double *out) { out[0] = hydro[i][6]; }},
+      {"excess_pore_pressure", "Float64", 1, [&](int i, double *out) { out[0] = hydro[i][7]; }}};
+  if (atom->radius)
+    fields.insert(fields.begin() + 2,
+                  {"radius", "Float64", 1, [&](int i, double *out) { out[0] = atom->radius[i]; }});
+
+  const std::string piece_file = base + ".automata." + std::to_string(comm->me) + ".vtp";
+  FILE *fp = fopen(piece_file.c_str(), "w");
+  if (!fp) error->one(FLERR, "fix lbe_d3q19: cannot write VTK file {}", piece_file);
+  const size_t count = mine.size();
+  fprintf(fp, "<?xml version=\"1.0\"?>\n<VTKFile type=\"PolyData\" version=\"0.1\">\n");
+  fprintf(fp, "<PolyData>\n<Piece NumberOfPoints=\"%zu\" NumberOfVerts=\"%zu\">\n<PointData>\n",
+          count, count);
+  double value[3];
+  for (const auto &field : fields) {
+    fprintf(fp, "<DataArray type=\"%s\" Name=\"%s\" NumberOfComponents=\"%d\" format=\"ascii\">\n",
+            field.type, field.name, field.components);
+    for (int i : mine) {
+      field.value(i, value);
+      for (int c = 0; c < field.components; c++)
+        fprintf(fp, c + 1 < field.components ? "%.10g " : "%.10g\n", value[c]);
+    }
+    fprintf(fp, "</DataArray>\n");
+  }
+  fprintf(fp, "</PointData>\n<Points>\n<DataArray type=\"Float64\" NumberOfComponents=\"3\" "
+              "format=\"ascii\">\n");
+  for (int i : mine) fprintf(fp, "%.15g %.15g %.15g\n", x[i][0], x[i][1], x[i][2]);
+  fprintf(fp, "</DataArray>\n</Points>\n<Verts>\n<DataArray type=\"Int64\" Name=\"connectivity\" "
+              "format=\"ascii\">\n");
+  for (size_t p = 0; p < count; p++) fprintf(fp, "%zu\n", p);
+  fprintf(fp, "</DataArray>\n<DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n");
+  for (size_t p = 0; p < count; p++) fprintf(fp, "%zu\n", p + 1);
+  fprintf(fp, "</DataArray>\n</Verts>\n</Piece>\n</PolyData>\n</VTKFile>\n");
+  fclose(fp);
+  if (comm->me != 0) return;
+
+  const std::string header = base + ".automata.pvtp";
+  fp = fopen(header.c_str(), "w");
+  if (!fp) error->one(FLERR, "fix lbe_d3q19: cannot write VTK file {}", header);
+  fprintf(fp, "<?xml version=\"1.0\"?>\n<VTKFile type=\"PPolyData\" version=\"0.1\">\n"
+              "<PPolyData GhostLevel=\"0\">\n<PPointData>\n");
+  for (const auto &field : fields)
+    fprintf(fp, "<PDataArray type=\"%s\" Name=\"%s\" NumberOfComponents=\"%d\"/>\n", field.type,
+            field.name, field.components);
+  fprintf(fp, "</PPointData>\n<PPoints>\n<PDataArray type=\"Float64\" NumberOfComponents=\"3\"/>\n"
+              "</PPoints>\n");
+  const std::string stem = file_stem(base);
+  for (int p = 0; p < comm->nprocs; p++)
+    fprintf(fp, "<Piece Source=\"%s.automata.%d.vtp\"/>\n", stem.c_str(), p);
+  fprintf(fp, "</PPolyData>\n</VTKFile>\n");
+  fclose(fp);
+}
+
+// rank 0: PREFIX.pvd with every output of the run so far; the first output of this fix keeps
+// the entries of an existing PREFIX.pvd from earlier steps (a run continued from a restart)
+void FixLbeD3Q19::write_vtk_collection(const std::string &base)
+{
+  const std::string name = vtk_prefix + ".pvd", stem = file_stem(vtk_prefix);
+  if (!vtk_collection_started) {
+    vtk_collection_started = 1;
+    FILE *old = fopen(name.c_str(), "r");
+    if (old) {
+      char line[4096];
+      const std::string key = "file=\"" + stem + ".";
+      while (fgets(line, sizeof(line), old)) {
+        const std::string entry(line);
+        const size_t at = entry.find(key);
+        if (entry.find("<DataSet") == std::string::npos || at == std::string::npos) continue;
+        const bigint step = std::strtoll(entry.c_str() + at + key.size(), nullptr, 10);
+        if (step < update->ntimestep) vtk_datasets.push_back(entry);
+      }
+      fclose(old);
+    }
+  }
+  // ParaView's time axis: the step number (monotone through restarts; LAMMPS before 2023 starts
+  // the simulation time from 0 at read_restart)
+  const std::string here = file_stem(base);
+  for (int part = 0; part < 2; part++)
+    vtk_datasets.push_back(fmt::format("<DataSet timestep=\"{}\" part=\"{}\" file=\"{}{}\"/>\n",
+                                       update->ntimestep, part, here,
+                                       part ? ".automata.pvtp" : ".pvti"));
+  FILE *fp = fopen(name.c_str(), "w");
+  if (!fp) error->one(FLERR, "fix lbe_d3q19: cannot write VTK file {}", name);
+  fprintf(fp, "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n"
+              "<Collection>\n");
+  for (const auto &entry : vtk_datasets) fputs(entry.c_str(), fp);
+  fprintf(fp, "</Collection>\n</VTKFile>\n");
   fclose(fp);
 }

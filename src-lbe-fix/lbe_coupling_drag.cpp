@@ -26,8 +26,9 @@ constexpr double PI = 3.14159265358979323846;
 /* ---------------------------------------------------------------------- */
 
 LbeCouplingDrag::LbeCouplingDrag(LAMMPS *lmp, FixLbeD3Q19 &fix, bool pressure, bool displace,
-                                 bool implicit)
-    : LbeCoupling(lmp, fix), pressure(pressure), displace(displace), implicit(implicit)
+                                 bool implicit, double drag_viscosity)
+    : LbeCoupling(lmp, fix), pressure(pressure), displace(displace), implicit(implicit),
+      drag_viscosity(drag_viscosity)
 {
   fix.node_force.assign(3 * fix.nodes(), 0.0);
 }
@@ -233,7 +234,8 @@ void LbeCouplingDrag::interpolate()
 // slip) and pressure-gradient force, then both to its ghost copies
 void LbeCouplingDrag::drag_coefficients(bool first)
 {
-  const double mu = fix.units.rho0 * fix.viscosity();
+  // the drag law's viscosity: the fluid's, or drag_viscosity (the soil's permeability, doc)
+  const double mu = drag_viscosity > 0.0 ? drag_viscosity : fix.units.rho0 * fix.viscosity();
   // pressure gradient from grad rho (per dx, rho in units of rho0)
   const double pressure_scale = fix.units.pressure_gradient_from_lattice(D3Q19::CS2);
   const double dt_f = fix.units.dt;

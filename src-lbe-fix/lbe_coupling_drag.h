@@ -48,7 +48,8 @@ namespace LAMMPS_NS {
 
 class LbeCouplingDrag : public LbeCoupling {
  public:
-  LbeCouplingDrag(LAMMPS *lmp, FixLbeD3Q19 &fix, bool pressure, bool displace, bool implicit);
+  LbeCouplingDrag(LAMMPS *lmp, FixLbeD3Q19 &fix, bool pressure, bool displace, bool implicit,
+                  double drag_viscosity);
   const char *name() const override { return "drag"; }
   int comm_forward_size() const override { return 7; }
   int comm_reverse_size() const override { return INTERP_WIDTH; }
@@ -68,12 +69,13 @@ class LbeCouplingDrag : public LbeCoupling {
   bool pressure;                                 // pressure-gradient force on the automata
   bool displace;                                 // fluid volume displaced by the automata
   bool implicit;                                 // free automata in the implicit drag solve
-  int free_bits = 0;             // group bits of the per-atom time integrators (implicit yes)
-  int held_bits = 0;             // group bits of fixes that prescribe or hold the motion
-  std::vector<double> cv;        // C V_p per atom (local + ghost); implicit: c' / dt_f
-  std::vector<double> fp;        // -V_p grad p per atom, 3 each
-  std::vector<double> dv;        // implicit: F dt_f / (2 m) per atom, 3 each (v_pred = v + dv)
-  std::vector<double> interp;    // eps, u*, grad rho at atoms, 7 each
+  double drag_viscosity;     // the drag law's viscosity (0: the fluid's; the soil's permeability)
+  int free_bits = 0;         // group bits of the per-atom time integrators (implicit yes)
+  int held_bits = 0;         // group bits of fixes that prescribe or hold the motion
+  std::vector<double> cv;    // C V_p per atom (local + ghost); implicit: c' / dt_f
+  std::vector<double> fp;    // -V_p grad p per atom, 3 each
+  std::vector<double> dv;    // implicit: F dt_f / (2 m) per atom, 3 each (v_pred = v + dv)
+  std::vector<double> interp;                  // eps, u*, grad rho at atoms, 7 each
   std::vector<double> eps_node, cv_sum;        // per owned node
   std::vector<double> beta, vbar, drag_out;    // per owned node (kernel in/out)
   std::vector<double> source;                  // per owned node: mass displaced in (lattice units)

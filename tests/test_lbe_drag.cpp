@@ -118,6 +118,42 @@ TEST_F(LbeDragCoupling, DarcyPermeabilityOfAFixedBed)
   }
 }
 
+// drag_viscosity mu_d = S rho nu: the drag law's viscosity S times the fluid's, so the
+// permeability of the same fixed bed is the unscaled one over S (Darcy regime).  What does not
+// scale is the lattice's viscous stress between cells of different porosity, which resists the
+// flow as nu / (beta dx^2) of the drag does: 0.5 % at S = 1 in this bed (beta = 19 in lattice
+// units), nothing at large S, so k S rises with S by ~1 % (measured +0.56 % at S = 20, +1.12 %
+// at 500): tolerance 2 %, and k S not falling with S.  The inertial Ergun term (Re ~ 1e-4) is
+// below 1e-4.  Also k S within 5 % of Ergun's (as above)
+TEST_F(LbeDragCoupling, DragViscosityDividesThePermeability)
+{
+  if (nprocs > 1) GTEST_SKIP() << "analytic case on one rank";
+  const double d = 0.6, nu = 0.1, g = 1e-7, a = 8.0 / 13;
+  std::vector<double> k;
+  for (double scale : {1.0, 20.0, 500.0}) {
+    commands({"units lj", "atom_style sphere", "atom_modify map array", "boundary p p p",
+              "lattice sc " + num(1.0 / (a * a * a)), "region box block 0 8 0 8 0 8 units box",
+              "create_box 1 box", "create_atoms 1 box",
+              "displace_atoms all random 0.1 0.1 0.1 9132 units box", "set type 1 diameter 0.6",
+              "set type 1 density 3.0", "comm_modify vel yes cutoff 2.0", "timestep 1.0",
+              "fix lb all lbe_d3q19 dx 1.0 rho 1.0 nu " + num(nu) + " force " + num(g) +
+                  " 0 0 couple drag drag_viscosity " + num(scale * nu)});
+    command("run 400 post no");
+    k.push_back(nu * mean_velocity_x() / g * scale);    // k S
+    // steady: the bed takes all the momentum the body force gives the fluid's volume fraction
+    const double eps = 1.0 - 13.0 * 13 * 13 * (PI / 6.0 * d * d * d) / 512.0;
+    EXPECT_NEAR(vector(6) / (eps * g * 512.0), 1.0, 1e-3) << "drag_viscosity " << scale << " rho nu";
+    const double ergun = eps * eps * eps * d * d / (150.0 * (1.0 - eps) * (1.0 - eps));
+    EXPECT_NEAR(k.back() / ergun, 1.0, 0.05) << "drag_viscosity " << scale << " rho nu";
+    std::printf("[ info ] drag_viscosity %g rho nu: k S = %.6g (Ergun %.6g)\n", scale, k.back(), ergun);
+    command("clear");
+  }
+  EXPECT_NEAR(k[1] / k[0], 1.0, 0.02);
+  EXPECT_NEAR(k[2] / k[0], 1.0, 0.02);
+  EXPECT_GE(k[1], k[0]);
+  EXPECT_GE(k[2], k[1]);
+}
+
 // implicit yes (default): free automata in a dense bed, with a response time m / (C V_p) of
 // 0.03-0.1 fluid steps, driven by a body force on the fluid.  The explicit exchange (implicit
 // no) diverges there: at nevery 4 its Mach number after 100 steps is > 100 x the implicit one

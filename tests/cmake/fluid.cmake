@@ -91,6 +91,17 @@ foreach(np 1 2 4)
                        WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} PASS_REGULAR_EXPRESSION "^VTK OK"
                        ENVIRONMENT "${MCA_TEST_ENV}")
 endforeach()
+# the automata in the VTK output and the collection file (fluid part 0, automata part 1): every
+# automaton once with the values of a dump at the same step, the collection continued through a
+# restart (tests/cli/check_vtk_automata.py)
+foreach(np 1 2 4)
+  set(_lmp "${MPIEXEC_EXECUTABLE} ${MCA_MPIEXEC_FLAGS_STRING} -np ${np} $<TARGET_FILE:lmp_mca> -log none -screen none -in ${CLI}/lbe_vtk_automata.in -var prefix tmp.vtk_automata_np${np}")
+  add_test(NAME cli.lbe_vtk_automata.np${np}
+           COMMAND sh -c "rm -f tmp.vtk_automata_np${np}.* && ${_lmp} -var part 1 && ${_lmp} -var part 2 && ${Python3_EXECUTABLE} ${CLI}/check_vtk_automata.py tmp.vtk_automata_np${np} 4")
+  set_tests_properties(cli.lbe_vtk_automata.np${np} PROPERTIES PROCESSORS ${np} TIMEOUT 60
+                       LABELS "cli;np${np}" WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
+                       PASS_REGULAR_EXPRESSION "^VTK automata OK" ENVIRONMENT "${MCA_TEST_ENV}")
+endforeach()
 
 # the channel example: TRT nodes on the Poiseuille parabola to round-off at steady state
 add_test(NAME example.channel

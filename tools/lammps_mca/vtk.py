@@ -31,3 +31,37 @@ def read_pvti(pvti):
     if np.isnan(density).any():
         raise ValueError("pieces do not cover the whole extent")
     return shape, origin, spacing, density, velocity, len(pieces)
+
+
+def read_pvtp(pvtp):
+    """Points of the XML poly data of fix lbe_d3q19 (PREFIX.STEP.automata.pvtp + .vtp pieces):
+    {"points": (n, 3), name: (n,) or (n, components) for every point-data array}, the pieces
+    concatenated in their order; raises ValueError if a piece's vertices are not one per point."""
+    pieces = ET.parse(pvtp).getroot().find("PPolyData").findall("Piece")
+    parts = []
+    for piece in pieces:
+        poly = ET.parse(os.path.join(os.path.dirname(pvtp), piece.get("Source"))).getroot()
+        block = poly.find("PolyData").find("Piece")
+        count = int(block.get("NumberOfPoints"))
+        out = {}
+        for array in block.find("PointData").findall("DataArray"):
+            values = np.array((array.text or "").split(), float)
+            comps = int(array.get("NumberOfComponents", "1"))
+            out[array.get("Name")] = values.reshape(count, comps) if comps > 1 else values
+        out["points"] = np.array((block.find("Points").find("DataArray").text or "").split(),
+                                 float).reshape(count, 3)
+        verts = {a.get("Name"): np.array((a.text or "").split(), int)
+                 for a in block.find("Verts").findall("DataArray")}
+        if not (np.array_equal(verts["connectivity"], np.arange(count))
+                and np.array_equal(verts["offsets"], np.arange(1, count + 1))):
+            raise ValueError(f"piece {piece.get('Source')}: vertices are not one per point")
+        parts.append(out)
+    return {key: np.concatenate([p[key] for p in parts]) for key in parts[0]}
+
+
+def read_pvd(pvd):
+    """The DataSet entries of a VTK collection file: [(time, part, path)], paths relative to the
+    collection's folder made absolute."""
+    here = os.path.dirname(os.path.abspath(pvd))
+    return [(float(d.get("timestep")), int(d.get("part", "0")), os.path.join(here, d.get("file")))
+            for d in ET.parse(pvd).getroot().find("Collection").findall("DataSet")]
