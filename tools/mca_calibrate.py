@@ -19,6 +19,17 @@ sigma_t, this script
           x = nu/(1 - 2 nu), which is close to linear in chi/k (the affine estimate is linear);
        E is proportional to k at fixed chi/k and g/k: k *= E_target/E (chi, g follow);
        sigma_t ~ E eps_max for brittle bonds: eps_max *= (sigma_target/sigma_t)(E/E_target).
+With --strength the script calibrates the STRENGTH of a material file's strength criterion
+(break bond|stress|mohr: its pair envelope sigma_t, c, phi) instead: it pulls and compresses
+the specimen of examples/triaxial (in.triaxial: cut from a periodic packing, glued platens,
+membrane, drained, quasi-static) at the --confinements (default 0, 25, 50 kPa), fits the
+Mohr-Coulomb envelope sigma_1 = q_u + K_p sigma_3 through the peaks (each the mean over the
+packings of --seeds) and adjusts the pair envelope's sigma_t, c and phi by Newton's iteration
+with fixed sensitivities (on the logarithms of sigma_t, c, K_p of the pair against sigma_t, q_u,
+K_p of the specimen) until the specimen's tensile strength, c and phi are within --tol-sigma,
+--tol-c, --tol-phi.  The output is the input file
+with that material's line replaced and its comment block rewritten as a record of targets,
+measured values, specimen and iterations.
 The starting point is the affine estimate of tools/mca_affine_calibration.py; damping is 5 %
 of critical for a bonded pair as there (--damping).  The material file records the measured
 values, the packing and the number of iterations (provenance).  --verify tests a file on
@@ -29,11 +40,14 @@ rescaled by the size-scaling rule of potentials/README.md first).
   tools/mca_calibrate.py --lmp build/lmp_mca --target myclay 12e6 0.35 10e3 1850 0.45 --out my.mca
   tools/mca_calibrate.py --lmp build/lmp_mca --seed 99 --verify my.mca myclay 12e6 0.35 10e3
   tools/mca_calibrate.py --lmp build/lmp_mca --diameter 0.01 --verify my.mca myclay 12e6 0.35 10e3
+  tools/mca_calibrate.py --lmp build/lmp_mca --strength potentials/soil_mohr.mca clay 8.3e3 15.9e3 25 \
+      --out my_mohr.mca
 """
 import argparse
 import math
 import os
 import sys
+from concurrent.futures import ThreadPoolExecutor
 
 import numpy as np
 
@@ -42,6 +56,9 @@ sys.path.insert(0, HERE)
 import mca_affine_calibration as affine  # noqa: E402
 from lammps_mca import material  # noqa: E402
 from lammps_mca.run import LammpsError, lammps_command, run_lammps as run_command  # noqa: E402
+from lammps_mca.triaxial import (EnvelopeSolver, from_log_envelope, log_envelope,  # noqa: E402
+                                 mohr_coulomb, peak, specimen_strength, tensile_strength,
+                                 unconfined_strength)
 
 PHI_BONDED = 0.635   # volume fraction of the confined packing (measured: 0.633-0.640); sets density
 ASPECT = 2.0         # height / width of the tension specimen
@@ -241,6 +258,168 @@ def verify(args, path, name, targets):
                  f"sigma_t {args.tol_sigma:.0%}")
 
 
+# ---- strength calibration: the pair envelope of a strength criterion against virtual
+# triaxial tests (examples/triaxial/in.triaxial)
+TRIAXIAL = os.path.join(HERE, "..", "examples", "triaxial", "in.triaxial")
+CLAY_RATE, CLAY_WAVE = 0.075, math.sqrt(10e6 / 1800.0)   # in.triaxial's clay: ~90 transits to the peak
+
+
+def material_words(path, name):
+    """(lines of PATH, index of NAME's material line, its words)."""
+    lines = open(path).read().split("\n")
+    for i, line in enumerate(lines):
+        words = line.split("#")[0].split()
+        if len(words) > 2 and words[0] == "material" and words[1] == name:
+            return lines, i, words
+    sys.exit(f"mca_calibrate: no material {name} in {path}")
+
+
+def with_envelope(words, envelope):
+    """Material line WORDS with the values of sigma_t, c and phi replaced (shortest repr)."""
+    out = list(words[:2])
+    for key, value in zip(words[2::2], words[3::2]):
+        out += [key, f"{envelope[key]:.6g}" if key in envelope else value]
+    return " ".join(out)
+
+
+def triaxial_test(args, potfile, name, seed, sigma3, strain, workdir, tag):
+    """One test of examples/triaxial on the packing of SEED; returns its data file.  sigma3
+    None: a pull (tension)."""
+    out = os.path.join(workdir, f"triaxial_{tag}.dat")
+    variables = dict(potfile=potfile, common=COMMON, material=name, seed=seed,
+                     material_density=args.material_density, material_mu=args.material_mu,
+                     nx=args.nx, nz=2 * args.nx, modulus=args.modulus,
+                     bulk_density=args.bulk_density, rate=args.rate, out=out)
+    if sigma3 is None:
+        variables.update(sigma3=0, tension="yes")
+    else:
+        variables.update(sigma3=sigma3, strain=strain)
+    cmd = lammps_command(args.lmp, TRIAXIAL, f"log.{tag}",
+                         {k: str(v) for k, v in variables.items()}, mpiexec=args.mpi)
+    try:
+        run_command(cmd, workdir, f"log.{tag}")
+    except LammpsError as error:
+        sys.exit(f"mca_calibrate: {error}")
+    return out
+
+
+def strength_tests(args, potfile, name, strains, workdir, it):
+    """On every packing of --seeds: a pull and compression at every confinement, --jobs at a
+    time; a compression test whose peak lies at the end of its strain range is run again to 1.5
+    times the strain (STRAINS[(seed, sigma_3)], updated).  Returns the mean over the packings of
+    the tensile strength and of each confinement's peak (q_f, eps_f), and the mean strain at the
+    tension peak."""
+    with ThreadPoolExecutor(max_workers=args.jobs) as pool:
+        pulls = [pool.submit(triaxial_test, args, potfile, name, seed, None, 0, workdir,
+                             f"{it}_{seed}_tension") for seed in args.seeds]
+        pending = {key: strains[key] for key in strains}
+        peaks = {}
+        while pending:
+            runs = {key: pool.submit(triaxial_test, args, potfile, name, key[0], key[1], strain,
+                                     workdir, f"{it}_{key[0]}_{key[1]:g}_{strain:g}")
+                    for key, strain in pending.items()}
+            pending = {}
+            for key, run in runs.items():
+                p = peak(run.result())
+                if p["at_end"] and strains[key] < 0.2:
+                    strains[key] *= 1.5
+                    pending[key] = strains[key]
+                    print(f"  seed {key[0]}, sigma_3 = {key[1]:g} Pa: peak at the end of the "
+                          f"test ({100 * p['eps_f']:.2f} %), again to {100 * strains[key]:.2f} %",
+                          flush=True)
+                else:
+                    peaks[key] = p
+        pulled = [tensile_strength(pull.result()) for pull in pulls]
+    mean = [dict(sigma3=s3, q_f=float(np.mean([peaks[(seed, s3)]["q_f"] for seed in args.seeds])),
+                 eps_f=float(np.mean([peaks[(seed, s3)]["eps_f"] for seed in args.seeds])))
+            for s3 in args.confinements]
+    return float(np.mean([p[0] for p in pulled])), float(np.mean([p[1] for p in pulled])), \
+        mean, peaks
+
+
+def calibrate_strength(args, path, name, targets):
+    """Find the pair envelope (sigma_t, c, phi of the criterion) whose specimen has the target
+    tensile strength and the target c and phi of the Mohr-Coulomb fit through the triaxial peaks
+    (within --tol-sigma, --tol-c, --tol-phi), the strengths averaged over the packings of
+    --seeds: Newton's iteration with fixed sensitivities on the logarithms of the pair's sigma_t,
+    c, K_p against those of the specimen's sigma_t, q_u, K_p.  Writes --out (PATH with NAME's
+    line and its comment block replaced)."""
+    sigma_target, c_target, phi_target = targets
+    lines, index, words = material_words(path, name)
+    values = material.read_material(path, name)
+    if values.get("break", "strain") == "strain" or \
+            not all(key in values for key in ("sigma_t", "c", "phi")):
+        sys.exit(f"mca_calibrate: --strength: material {name} of {path} needs a strength "
+                 "criterion with sigma_t, c and phi (break bond|stress|mohr ...)")
+    if len(set(args.confinements)) < 2 or 0.0 not in args.confinements:
+        sys.exit("mca_calibrate: --confinements needs 0 (unconfined) and at least one more "
+                 f"pressure, got {args.confinements}")
+    envelope = {key: values[key] for key in ("sigma_t", "c", "phi")}
+    # the automata's density and friction for the input (examples/common/soil_material.lmp)
+    args.material_density, args.material_mu = values.get("density", 0.0), values.get("mu", 0.0)
+    if args.material_density <= 0.0:
+        sys.exit(f"mca_calibrate: --strength: material {name} of {path} needs its density "
+                 "(keyword density)")
+    workdir = os.path.join(args.workdir, f"strength_{name}")
+    os.makedirs(workdir, exist_ok=True)
+    strains = {(seed, s3): 0.02 for seed in args.seeds for s3 in args.confinements}
+    solver = EnvelopeSolver(specimen_strength(sigma_target, c_target, phi_target))
+    for it in range(1, args.max_iter + 1):
+        x = log_envelope(envelope)
+        potfile = os.path.join(workdir, f"trial_{it}.mca")
+        trial = list(lines)
+        trial[index] = with_envelope(words, envelope)
+        open(potfile, "w").write("\n".join(trial))
+        sigma_t, strain_t, peaks, each = strength_tests(args, potfile, name, strains, workdir, it)
+        fit = mohr_coulomb([p["sigma3"] for p in peaks], [p["q_f"] for p in peaks])
+        y = specimen_strength(sigma_t, fit["c"], fit["phi"])
+        errors = (sigma_t / sigma_target - 1.0, fit["c"] / c_target - 1.0,
+                  fit["phi"] - phi_target)
+        print(f"{name} iteration {it}: envelope sigma_t {envelope['sigma_t']:.5g} c "
+              f"{envelope['c']:.5g} phi {envelope['phi']:.4g} -> sigma_t {sigma_t:.5g} Pa, "
+              f"c {fit['c']:.5g} Pa, phi {fit['phi']:.2f} deg (errors {errors[0]:+.1%}, "
+              f"{errors[1]:+.1%}, {errors[2]:+.2f} deg); peaks at "
+              + ", ".join(f"{100 * p['eps_f']:.2f} %" for p in peaks), flush=True)
+        if abs(errors[0]) <= args.tol_sigma and abs(errors[1]) <= args.tol_c and \
+                abs(errors[2]) <= args.tol_phi:
+            break
+        if it == args.max_iter:
+            sys.exit(f"mca_calibrate: {name}: sigma_t, c, phi still outside the tolerances "
+                     f"after {args.max_iter} iteration(s) (--max-iter; with --max-iter 1 a "
+                     "test of the file as it is)")
+        envelope = from_log_envelope(solver.next(x, y))
+        # the next tests run to a little past the peaks found
+        for key, p in each.items():
+            strains[key] = max(1.6 * p["eps_f"], p["eps_f"] + 0.004)
+    q_u = [p["q_f"] for p in peaks if p["sigma3"] == 0.0][0]
+    start = index
+    while start > 0 and lines[start - 1].startswith("#") and "UNITS:" not in lines[start - 1]:
+        start -= 1    # the material's comment block (not the file's header)
+    record = [
+        f"# {name}: strength calibrated by tools/mca_calibrate.py --strength against VIRTUAL",
+        f"#   TRIAXIAL TESTS (examples/triaxial/in.triaxial: {args.nx} x {args.nx} x {2 * args.nx} "
+        f"mean diameters, axial strain",
+        f"#   rate {args.rate:g}/s, drained, membrane) on the packings of seeds "
+        f"{', '.join(str(x) for x in args.seeds)}: one pull and",
+        "#   compression at sigma_3 = " + ", ".join(f"{s / 1e3:g}" for s in args.confinements)
+        + " kPa each, strengths averaged over the packings,",
+        f"#   {it} iteration(s) on the pair envelope (break ... sigma_t c phi).",
+    ] + [f"#   {line}" for line in args.note] + [
+        f"#   targets: sigma_t = {sigma_target / 1e3:g} kPa, c = {c_target / 1e3:g} kPa, phi = "
+        f"{phi_target:g} deg (q_u = {unconfined_strength(c_target, phi_target) / 1e3:.4g} kPa);",
+        f"#   measured: sigma_t = {sigma_t / 1e3:.4g} kPa (peak at {100 * strain_t:.3g} % "
+        f"strain), q_u = {q_u / 1e3:.4g} kPa (q_u/sigma_t = {q_u / sigma_t:.3g}),",
+        f"#   c = {fit['c'] / 1e3:.4g} kPa, phi = {fit['phi']:.2f} deg, peaks at "
+        + ", ".join(f"{100 * p['eps_f']:.2f} %" for p in peaks) + " axial strain",
+        f"#   (tolerances sigma_t {args.tol_sigma:.0%}, c {args.tol_c:.0%}, phi {args.tol_phi:g} "
+        "deg).",
+    ]
+    out = lines[:start] + record + [with_envelope(words, envelope)] + lines[index + 1:]
+    with open(args.out, "w") as f:
+        f.write("\n".join(out))
+    print(f"mca_calibrate: wrote {args.out}")
+
+
 def material_lines(args, name, targets, coeffs, bulk, measured, iterations, density, note):
     E_t, nu_t, s_t, rho_bulk, mu = targets
     return [
@@ -335,6 +514,34 @@ def main():
     parser.add_argument("--tol-nu", type=float, default=0.01)
     parser.add_argument("--tol-sigma", type=float, default=0.05)
     parser.add_argument("--max-iter", type=int, default=10)
+    strength = parser.add_argument_group(
+        "strength calibration (--strength): the pair envelope of a strength criterion against "
+        "virtual triaxial tests of examples/triaxial")
+    strength.add_argument("--strength", nargs=5, metavar=("FILE", "NAME", "SIGMA_T", "C", "PHI"),
+                          help="instead of calibrating E, nu: scale sigma_t, c, phi of material "
+                          "NAME of FILE (break bond|stress|mohr) until the specimen's tensile "
+                          "strength is SIGMA_T [Pa] and the Mohr-Coulomb fit through the "
+                          "triaxial peaks gives C [Pa] and PHI [deg]; writes --out")
+    strength.add_argument("--confinements", nargs="+", type=float, default=[0.0, 25e3, 50e3],
+                          help="confining pressures sigma_3 [Pa] of the compression tests")
+    strength.add_argument("--seeds", nargs="+", type=int, default=[4711, 11],
+                          help="packings the strengths are averaged over (a specimen of ~460 "
+                          "automata scatters by ~5 %%, its confined peak up to 15 %%)")
+    strength.add_argument("--nx", type=int, default=6,
+                          help="specimen width in mean diameters (height twice that)")
+    strength.add_argument("--modulus", type=float, default=10e6,
+                          help="the material's Young's modulus [Pa] (platen servo, wave speed)")
+    strength.add_argument("--bulk-density", type=float, default=1800.0)
+    strength.add_argument("--rate", type=float, default=None,
+                          help="axial strain rate [1/s] (default: the clay example's number of "
+                          "wave transits, 0.075/s at 10 MPa and 1800 kg/m^3)")
+    strength.add_argument("--tol-c", type=float, default=0.07)
+    strength.add_argument("--tol-phi", type=float, default=1.5, help="[deg]")
+    strength.add_argument("--note", action="append", default=[],
+                          help="a line for the record in the written file (e.g. where the "
+                          "targets come from); may be repeated")
+    strength.add_argument("--jobs", type=int, default=os.cpu_count() or 1,
+                          help="tests run at the same time")
     args = parser.parse_args()
     if not 0.0 <= args.damping < 1.0:
         parser.error(f"--damping must be in [0, 1), got {args.damping}")
@@ -348,6 +555,12 @@ def main():
         return
     if not args.out:
         parser.error("--out is required unless --verify is given")
+    if args.strength:
+        path, name, *targets = args.strength
+        if args.rate is None:
+            args.rate = CLAY_RATE * math.sqrt(args.modulus / args.bulk_density) / CLAY_WAVE
+        calibrate_strength(args, os.path.abspath(path), name, tuple(float(t) for t in targets))
+        return
 
     jobs = []
     if args.materials is None and not args.target:

@@ -8,12 +8,17 @@ envelope: sin(phi) = (K_p - 1)/(K_p + 1), c = q_u (1 - sin(phi)) / (2 cos(phi)).
 stress-strain and volumetric-strain curves and the Mohr circles at failure with the envelope.
 """
 import argparse
+import os
+import sys
 
 import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tools"))
+from lammps_mca.triaxial import mohr_coulomb, peak, tensile_strength  # noqa: E402
 
 parser = argparse.ArgumentParser()
 parser.add_argument("--clay", nargs="*", default=[], help="data files of the clay tests")
@@ -37,21 +42,13 @@ args = parser.parse_args()
 
 
 def analyse(paths):
-    tests = []
-    for path in paths:
-        data = np.loadtxt(path)
-        peak = int(np.argmax(data[:, 1]))
-        tests.append(dict(path=path, eps_a=data[:, 0], q=data[:, 1], eps_v=data[:, 2],
-                          sigma3=data[peak, 3], q_f=data[peak, 1], eps_f=data[peak, 0],
-                          bonded_f=data[peak, 4]))
+    tests = [peak(path) for path in paths]
     sigma3 = np.array([t["sigma3"] for t in tests])
     sigma1 = sigma3 + np.array([t["q_f"] for t in tests])
-    if len(set(sigma3)) < 2:    # one confining pressure: no envelope
+    fit = mohr_coulomb(sigma3, sigma1 - sigma3)
+    if fit is None:    # one confining pressure: no envelope
         return dict(tests=tests, phi=None, c=None, q_u=None, kp=None)
-    kp, q_u = np.polyfit(sigma3, sigma1, 1)
-    sin_phi = (kp - 1.0) / (kp + 1.0)
-    phi = np.degrees(np.arcsin(sin_phi))
-    c = q_u * (1.0 - sin_phi) / (2.0 * np.cos(np.radians(phi)))
+    kp, q_u, phi, c = fit["kp"], fit["q_u"], fit["phi"], fit["c"]
     # cohesionless reading (c' = 0, as for sands): sigma_1 = K_p sigma_3 fitted through the
     # origin, and each test's secant angle sin(phi_s) = (sigma_1 - sigma_3)/(sigma_1 + sigma_3)
     kp0 = float(np.sum(sigma1 * sigma3) / np.sum(sigma3 * sigma3)) if np.any(sigma3 > 0) else None
@@ -81,13 +78,12 @@ for name, m in materials.items():
 # peak deviator stresses of the unconfined clay tests (sigma_3 = 0)
 unconfined = [t["q_f"] for t in materials.get("clay", {"tests": []})["tests"]
               if t["sigma3"] == 0.0]
-tensile_strength = None
+tensile = None
 if args.clay_tension:
-    tension = np.loadtxt(args.clay_tension)
-    tensile_strength = -tension[:, 1].min()
-    ratio = f", q_u/sigma_t = {unconfined[0] / tensile_strength:.2f}" if unconfined else ""
-    lines.append(f"clay: tensile strength {tensile_strength / 1e3:.2f} kPa at strain "
-                 f"{-100 * tension[np.argmin(tension[:, 1]), 0]:.3f} %{ratio}")
+    tensile, strain_t = tensile_strength(args.clay_tension)
+    ratio = f", q_u/sigma_t = {unconfined[0] / tensile:.2f}" if unconfined else ""
+    lines.append(f"clay: tensile strength {tensile / 1e3:.2f} kPa at strain "
+                 f"{100 * strain_t:.3f} %{ratio}")
 slow_strength = None
 if args.clay_slow:
     slow = np.loadtxt(args.clay_slow)
@@ -137,9 +133,8 @@ if args.check_clay and "clay" in materials:
         failed.append(f"clay c {m['c']:.0f} Pa, phi {m['phi']:.1f} deg: expected {c:.0f} Pa "
                       f"(+-{100 * tol_c:g} %), {phi:g} deg (+-{tol_phi:g})")
 if args.check_clay_ratio and "clay" in materials:
-    if not unconfined or tensile_strength is None or \
-            unconfined[0] < args.check_clay_ratio * tensile_strength:
-        failed.append(f"clay q_u {unconfined} Pa, sigma_t {tensile_strength} Pa: expected "
+    if not unconfined or tensile is None or unconfined[0] < args.check_clay_ratio * tensile:
+        failed.append(f"clay q_u {unconfined} Pa, sigma_t {tensile} Pa: expected "
                       f"q_u >= {args.check_clay_ratio:g} sigma_t")
 if args.check_rate:
     if not unconfined or slow_strength is None or \

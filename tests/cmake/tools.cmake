@@ -44,3 +44,10 @@ foreach(np 1 2)
                        WORKING_DIRECTORY ${CLI} LABELS "cli;np${np}" ENVIRONMENT "${MCA_TEST_ENV}"
                        PASS_REGULAR_EXPRESSION "howto OK")
 endforeach()
+
+# the solver of the strength calibration (tools/mca_calibrate.py --strength) on a specimen model
+# with other sensitivities than its starting ones: the model's root within 8 iterations
+add_test(NAME python.envelope_solver
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_envelope_solver.py)
+set_tests_properties(python.envelope_solver PROPERTIES TIMEOUT 60 LABELS "python;np1"
+                     PASS_REGULAR_EXPRESSION "envelope solver OK")
