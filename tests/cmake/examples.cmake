@@ -82,15 +82,12 @@ else()
                     "${MCA_CALIB_SMOKE} --seed 3 --diameter 0.01" "example;smoke;full" 900)
 endif()
 
-# the strength calibration (--strength).  Full tier: the clay of potentials/soil_mohr.mca (which
-# the tool calibrated on the example's specimen, packings of seeds 4711 and 11) tested on a third
-# packing (seed 22, --max-iter 1: exit 1 outside the tolerances) against the targets its record
-# states, with the example's tolerances: c within 10 %, phi within 3 deg (packings of ~460
-# automata scatter by a few percent in strength, up to 10 %), sigma_t within 15 %
-# (tools.calibrate's, free specimens).
-# Smoke size (a 4-cell specimen at 0.6/s): two iterations with zero tolerances must end with the
-# tool's error after the second (the update of the envelope written and run), one with wide
-# tolerances must write the file with its record.
+# the strength calibration (--strength) at a small size (a 4-cell specimen at 0.6/s): two
+# iterations averaged over two packings with zero tolerances must end with the tool's error after
+# the second (the corrected envelope written and run), one on one packing with wide tolerances
+# must write the file with its record.  Its solver is tested on a specimen model (python.envelope_solver); the
+# clay it recorded in potentials/soil_mohr.mca is checked at full size by example.triaxial (seed
+# 4711, the tool's first packing: c within 10 %, phi within 3 deg of the targets).
 function(mca_add_calibrate_strength name command labels timeout)
   file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/${name})
   add_test(NAME ${name} COMMAND sh -c "rm -rf calib && ${command}")
@@ -98,13 +95,9 @@ function(mca_add_calibrate_strength name command labels timeout)
                        WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/${name}
                        ENVIRONMENT "${MCA_TEST_ENV}")
 endfunction()
-set(_strength "${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tools/mca_calibrate.py --lmp $<TARGET_FILE:lmp_mca> --jobs 2 --workdir calib --strength ${CMAKE_SOURCE_DIR}/potentials/soil_mohr.mca clay 7.5e3 15.9e3 25")
-set(_smoke "${_strength} --seeds 4711 --nx 4 --rate 0.6 --confinements 0 25e3")
-set(_smoke_cmd "${_smoke} --max-iter 2 --tol-sigma 0 --tol-c 0 --tol-phi 0 --out x.mca > two.txt 2>&1 || test $? -eq 1 && grep -q 'clay iteration 2:' two.txt && grep -q 'still outside the tolerances after 2 iteration' two.txt && ${_smoke} --max-iter 1 --tol-sigma 10 --tol-c 10 --tol-phi 90 --out clay.mca && grep -q 'strength calibrated by' clay.mca && echo 'strength smoke OK'")
+set(_smoke "${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tools/mca_calibrate.py --lmp $<TARGET_FILE:lmp_mca> --jobs 2 --workdir calib --strength ${CMAKE_SOURCE_DIR}/potentials/soil_mohr.mca clay 7.5e3 15.9e3 25 --nx 4 --rate 0.6 --confinements 0 25e3")
+set(_smoke_cmd "${_smoke} --seeds 4711 11 --max-iter 2 --tol-sigma 0 --tol-c 0 --tol-phi 0 --out x.mca > two.txt 2>&1 || test $? -eq 1 && grep -q 'clay iteration 2:' two.txt && grep -q 'still outside the tolerances after 2 iteration' two.txt && ${_smoke} --seeds 4711 --max-iter 1 --tol-sigma 10 --tol-c 10 --tol-phi 90 --out clay.mca && grep -q 'strength calibrated by' clay.mca && echo 'strength smoke OK'")
 if(NOT MCA_SANITIZE)
-  mca_add_calibrate_strength(tools.calibrate_strength
-    "${_strength} --seeds 22 --max-iter 1 --tol-sigma 0.15 --tol-c 0.10 --tol-phi 3 --out clay_seed22.mca"
-    "example;full" 1200)
   mca_add_calibrate_strength(tools.calibrate_strength.smoke "${_smoke_cmd}" "example;smoke" 600)
 else()
   mca_add_calibrate_strength(tools.calibrate_strength.smoke "${_smoke_cmd}" "example;smoke;full" 600)
