@@ -137,7 +137,7 @@ class FixLbeD3Q19 : public Fix {
   int drag_displace = 0;          // couple drag: fluid volume displaced by the automata (-d eps/dt)
   int drag_implicit = 1;          // couple drag: free automata respond in the fluid's implicit drag
   double drag_viscosity = 0.0;    // couple drag: the drag law's viscosity (0: rho nu)
-  std::string drag_only_keyword;    // pressure, displace or implicit given (couple drag only)
+  std::string drag_only_keyword;    // a couple-drag-only keyword given (for the check)
   std::string psm_only_keyword;     // a psm-only keyword given (for the check)
   std::unique_ptr<LbeCoupling> coupling;
   int hydro_rows = 0;    // rows of hydro allocated

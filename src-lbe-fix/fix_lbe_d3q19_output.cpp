@@ -329,16 +329,20 @@ void FixLbeD3Q19::write_vtk_automata(const std::string &base)
   std::vector<AutomatonField> fields = {
       {"id", "Int64", 1, [&](int i, double *out) { out[0] = double(atom->tag[i]); }},
       {"type", "Int32", 1, [&](int i, double *out) { out[0] = atom->type[i]; }},
-      {"velocity", "Float64", 3, [&](int i, double *out) { std::copy(v[i], v[i] + 3, out); }},
-      {"hydro_force", "Float64", 3,
-       [&](int i, double *out) { std::copy(hydro[i], hydro[i] + 3, out); }},
-      {"hydro_torque", "Float64", 3,
-       [&](int i, double *out) { std::copy(hydro[i] + 3, hydro[i] + 6, out); }},
-      {"pore_pressure", "Float64", 1, [&](int i, double *out) { out[0] = hydro[i][6]; }},
-      {"excess_pore_pressure", "Float64", 1, [&](int i, double *out) { out[0] = hydro[i][7]; }}};
+      {"velocity", "Float64", 3, [&](int i, double *out) { std::copy(v[i], v[i] + 3, out); }}};
   if (atom->radius)
     fields.insert(fields.begin() + 2,
                   {"radius", "Float64", 1, [&](int i, double *out) { out[0] = atom->radius[i]; }});
+  if (hydro) {    // the per-atom array of a coupling (couple psm or drag)
+    fields.push_back({"hydro_force", "Float64", 3,
+                      [&](int i, double *out) { std::copy(hydro[i], hydro[i] + 3, out); }});
+    fields.push_back({"hydro_torque", "Float64", 3,
+                      [&](int i, double *out) { std::copy(hydro[i] + 3, hydro[i] + 6, out); }});
+    fields.push_back(
+        {"pore_pressure", "Float64", 1, [&](int i, double *out) { out[0] = hydro[i][6]; }});
+    fields.push_back(
+        {"excess_pore_pressure", "Float64", 1, [&](int i, double *out) { out[0] = hydro[i][7]; }});
+  }
 
   const std::string piece_file = base + ".automata." + std::to_string(comm->me) + ".vtp";
   FILE *fp = fopen(piece_file.c_str(), "w");
@@ -353,8 +357,10 @@ void FixLbeD3Q19::write_vtk_automata(const std::string &base)
             field.type, field.name, field.components);
     for (int i : mine) {
       field.value(i, value);
+      const bool integer = field.type[0] == 'I';    // ids and types: every digit
       for (int c = 0; c < field.components; c++)
-        fprintf(fp, c + 1 < field.components ? "%.10g " : "%.10g\n", value[c]);
+        fprintf(fp, integer ? "%.0f%c" : "%.10g%c", value[c],
+                c + 1 < field.components ? ' ' : '\n');
     }
     fprintf(fp, "</DataArray>\n");
   }

@@ -102,6 +102,13 @@ foreach(np 1 2 4)
                        LABELS "cli;np${np}" WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
                        PASS_REGULAR_EXPRESSION "^VTK automata OK" ENVIRONMENT "${MCA_TEST_ENV}")
 endforeach()
+# the same without a coupling (couple none: no per-atom array to write), on 2 ranks
+set(_lmp "${MPIEXEC_EXECUTABLE} ${MCA_MPIEXEC_FLAGS_STRING} -np 2 $<TARGET_FILE:lmp_mca> -log none -screen none -in ${CLI}/lbe_vtk_automata.in -var prefix tmp.vtk_uncoupled -var couple none")
+add_test(NAME cli.lbe_vtk_uncoupled.np2
+         COMMAND sh -c "rm -f tmp.vtk_uncoupled.* && ${_lmp} -var part 1 && ${_lmp} -var part 2 && ${Python3_EXECUTABLE} ${CLI}/check_vtk_automata.py tmp.vtk_uncoupled 4 uncoupled")
+set_tests_properties(cli.lbe_vtk_uncoupled.np2 PROPERTIES PROCESSORS 2 TIMEOUT 60 LABELS "cli;np2"
+                     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
+                     PASS_REGULAR_EXPRESSION "^VTK automata OK" ENVIRONMENT "${MCA_TEST_ENV}")
 
 # the channel example: TRT nodes on the Poiseuille parabola to round-off at steady state
 add_test(NAME example.channel
