@@ -525,8 +525,9 @@ def main():
     strength.add_argument("--confinements", nargs="+", type=float, default=[0.0, 25e3, 50e3],
                           help="confining pressures sigma_3 [Pa] of the compression tests")
     strength.add_argument("--seeds", nargs="+", type=int, default=[4711, 11],
-                          help="packings the strengths are averaged over (a specimen of ~460 "
-                          "automata scatters by ~5 %%, its confined peak up to 15 %%)")
+                          help="packings the strengths are averaged over (specimens of ~460 "
+                          "automata scatter little in tension, up to 30 %% in unconfined "
+                          "compression)")
     strength.add_argument("--nx", type=int, default=6,
                           help="specimen width in mean diameters (height twice that)")
     strength.add_argument("--modulus", type=float, default=10e6,
