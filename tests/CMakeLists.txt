@@ -43,8 +43,8 @@ if(MCA_SANITIZE)
       set_tests_properties(${_t} PROPERTIES TIMEOUT ${_limit})
     endif()
   endforeach()
-  # the two slowest there (250 s and 180 s of a ~20 min tier) run the code paths of their other
-  # rank counts: the block's pair loop on 1 and 2 ranks, the PSM kernel on 2 and 4 (the plain
-  # and LAMMPS 2025 builds run all three)
-  set_tests_properties(test_pair_mca_block.np4 test_lbe_psm.np1 PROPERTIES DISABLED TRUE)
+  # the slowest there (250 s of a ~20 min tier) runs the code paths of its other rank counts:
+  # the block's pair loop on 1 and 2 ranks (the plain and LAMMPS 2025 builds run all three; a
+  # 1-rank case cannot be left out: it writes the reference the others are compared with)
+  set_tests_properties(test_pair_mca_block.np4 PROPERTIES DISABLED TRUE)
 endif()
