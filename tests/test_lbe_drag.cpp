@@ -142,10 +142,12 @@ TEST_F(LbeDragCoupling, DragViscosityDividesThePermeability)
     k.push_back(nu * mean_velocity_x() / g * scale);    // k S
     // steady: the bed takes all the momentum the body force gives the fluid's volume fraction
     const double eps = 1.0 - 13.0 * 13 * 13 * (PI / 6.0 * d * d * d) / 512.0;
-    EXPECT_NEAR(vector(6) / (eps * g * 512.0), 1.0, 1e-3) << "drag_viscosity " << scale << " rho nu";
+    EXPECT_NEAR(vector(6) / (eps * g * 512.0), 1.0, 1e-3)
+        << "drag_viscosity " << scale << " rho nu";
     const double ergun = eps * eps * eps * d * d / (150.0 * (1.0 - eps) * (1.0 - eps));
     EXPECT_NEAR(k.back() / ergun, 1.0, 0.05) << "drag_viscosity " << scale << " rho nu";
-    std::printf("[ info ] drag_viscosity %g rho nu: k S = %.6g (Ergun %.6g)\n", scale, k.back(), ergun);
+    std::printf("[ info ] drag_viscosity %g rho nu: k S = %.6g (Ergun %.6g)\n", scale, k.back(),
+                ergun);
     command("clear");
   }
   EXPECT_NEAR(k[1] / k[0], 1.0, 0.02);

@@ -57,15 +57,18 @@ mca_add_example(example.uniaxial uniaxial "MCA_PLOT_ARGS='--check-tension-modulu
 # file promises; measured +0.1 %, +0.004 and +1.5 %, +0.002: periodic cells of ~1100 automata
 # scatter little); sigma_t of the free specimens within 15 % (-13.6 %, +5.9 %; free specimens of
 # this size differ from packing to packing by about 6 % in strength, one standard deviation).
+# a test of the calibration tool: COMMAND (shell) in build/tests/NAME after removing calib/
+function(mca_add_tool_test name command labels timeout processors)
+  file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/${name})
+  add_test(NAME ${name} COMMAND sh -c "rm -rf calib && ${command}")
+  set_tests_properties(${name} PROPERTIES LABELS "${labels}" TIMEOUT ${timeout}
+                       PROCESSORS ${processors} WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/${name}
+                       ENVIRONMENT "${MCA_TEST_ENV}")
+endfunction()
 function(mca_add_calibrate name calib_args verify_args verify2_args labels timeout)
   set(calibrate "${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tools/mca_calibrate.py --lmp $<TARGET_FILE:lmp_mca>")
   set(verify "--workdir calib --verify calib/clay.mca clay 10e6 0.4 8e3")
-  file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/${name})
-  add_test(NAME ${name}
-           COMMAND sh -c "rm -rf calib && ${calibrate} --materials clay ${calib_args} --workdir calib --out calib/clay.mca && ${calibrate} ${verify_args} ${verify} && ${calibrate} ${verify2_args} ${verify}")
-  set_tests_properties(${name} PROPERTIES LABELS "${labels}" TIMEOUT ${timeout}
-                       WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/${name}
-                       ENVIRONMENT "${MCA_TEST_ENV}")
+  mca_add_tool_test(${name} "${calibrate} --materials clay ${calib_args} --workdir calib --out calib/clay.mca && ${calibrate} ${verify_args} ${verify} && ${calibrate} ${verify2_args} ${verify}" "${labels}" ${timeout} 1)
 endfunction()
 # smoke size: a 5-cell specimen, short loading, no tolerance on the result
 set(MCA_CALIB_SMOKE "--ncell 5 --transits 10 --tol-E 1 --tol-nu 1 --tol-sigma 1")
@@ -88,19 +91,12 @@ endif()
 # must write the file with its record.  Its solver is tested on a specimen model (python.envelope_solver); the
 # clay it recorded in potentials/soil_mohr.mca is checked at full size by example.triaxial (seed
 # 4711, the tool's first packing: c within 10 %, phi within 3 deg of the targets).
-function(mca_add_calibrate_strength name command labels timeout)
-  file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/${name})
-  add_test(NAME ${name} COMMAND sh -c "rm -rf calib && ${command}")
-  set_tests_properties(${name} PROPERTIES LABELS "${labels}" TIMEOUT ${timeout} PROCESSORS 2
-                       WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/${name}
-                       ENVIRONMENT "${MCA_TEST_ENV}")
-endfunction()
 set(_smoke "${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tools/mca_calibrate.py --lmp $<TARGET_FILE:lmp_mca> --jobs 2 --workdir calib --strength ${CMAKE_SOURCE_DIR}/potentials/soil_mohr.mca clay 7.5e3 15.9e3 25 --nx 4 --rate 0.6 --confinements 0 25e3")
 set(_smoke_cmd "${_smoke} --seeds 4711 11 --max-iter 2 --tol-sigma 0 --tol-c 0 --tol-phi 0 --out x.mca > two.txt 2>&1 || test $? -eq 1 && grep -q 'clay iteration 2:' two.txt && grep -q 'still outside the tolerances after 2 iteration' two.txt && ${_smoke} --seeds 4711 --max-iter 1 --tol-sigma 10 --tol-c 10 --tol-phi 90 --out clay.mca && grep -q 'strength calibrated by' clay.mca && echo 'strength smoke OK'")
 if(NOT MCA_SANITIZE)
-  mca_add_calibrate_strength(tools.calibrate_strength.smoke "${_smoke_cmd}" "example;smoke" 600)
+  mca_add_tool_test(tools.calibrate_strength.smoke "${_smoke_cmd}" "example;smoke" 600 2)
 else()
-  mca_add_calibrate_strength(tools.calibrate_strength.smoke "${_smoke_cmd}" "example;smoke;full" 600)
+  mca_add_tool_test(tools.calibrate_strength.smoke "${_smoke_cmd}" "example;smoke;full" 600 2)
 endif()
 
 # the Brazilian disc: mean stresses over the central cylinder (radius D/4) in the elastic stage
