@@ -218,7 +218,8 @@ int FixLbeD3Q19::parse_wall_keyword(int iarg, int narg, char **arg)
   return 6;
 }
 
-// couple none|psm|drag, subcells (psm), pressure, displace, implicit and drag_viscosity (drag)
+// couple none|psm|drag, pressure (psm, drag), subcells (psm), displace, implicit and
+// drag_viscosity (drag)
 int FixLbeD3Q19::parse_coupling_keyword(int iarg, int narg, char **arg)
 {
   const std::string kw = arg[iarg];
@@ -230,10 +231,13 @@ int FixLbeD3Q19::parse_coupling_keyword(int iarg, int narg, char **arg)
       error->all(FLERR, "fix lbe_d3q19: couple must be none, psm or drag, got {}", arg[iarg + 1]);
     return 2;
   }
-  if (kw == "pressure" || kw == "displace" || kw == "implicit") {
-    (kw == "pressure"   ? drag_pressure
-     : kw == "displace" ? drag_displace
-                        : drag_implicit) = keyword_yes_no(lmp, iarg, narg, arg);
+  if (kw == "pressure") {
+    couple_pressure = keyword_yes_no(lmp, iarg, narg, arg);
+    pressure_given = true;
+    return 2;
+  }
+  if (kw == "displace" || kw == "implicit") {
+    (kw == "displace" ? drag_displace : drag_implicit) = keyword_yes_no(lmp, iarg, narg, arg);
     drag_only_keyword = kw;
     return 2;
   }
@@ -273,14 +277,18 @@ void FixLbeD3Q19::check_arguments()
 {
   if (units.dx == 0.0 || rho0 == 0.0 || nu == 0.0)
     error->all(FLERR, "fix lbe_d3q19: dx, rho and nu are required");
+  // TRT puts the solid's surface where it is at any tau, to within a few % of drag (doc)
+  if (collision_trt < 0) collision_trt = couple_mode == "psm" ? 1 : 0;
   if (!drag_only_keyword.empty() && couple_mode != "drag")
     error->all(FLERR, "fix lbe_d3q19: keyword {} applies to couple drag only ({})",
                drag_only_keyword,
                drag_only_keyword == "implicit" ? "the drag exchange of unresolved automata"
                : drag_only_keyword == "drag_viscosity"
                    ? "the drag law of unresolved automata"
-                   : "couple psm resolves the pressure on the automata's surfaces and moves the "
-                     "fluid out of the cells they enter");
+                   : "couple psm moves the fluid out of the cells the automata enter");
+  if (pressure_given && couple_mode == "none")
+    error->all(FLERR, "fix lbe_d3q19: keyword pressure applies to couple psm or drag only (the "
+                      "fluid's pressure on the automata)");
   if (!psm_only_keyword.empty() && couple_mode != "psm")
     error->all(FLERR,
                "fix lbe_d3q19: keyword {} applies to couple psm only (the sub-cells of the solid "
@@ -304,9 +312,9 @@ void FixLbeD3Q19::check_arguments()
 void FixLbeD3Q19::create_coupling()
 {
   if (couple_mode == "psm")
-    coupling = std::make_unique<LbeCouplingPSM>(lmp, *this, psm_subcells);
+    coupling = std::make_unique<LbeCouplingPSM>(lmp, *this, psm_subcells, couple_pressure);
   else
-    coupling = std::make_unique<LbeCouplingDrag>(lmp, *this, drag_pressure, drag_displace,
+    coupling = std::make_unique<LbeCouplingDrag>(lmp, *this, couple_pressure, drag_displace,
                                                  drag_implicit, drag_viscosity);
   peratom_flag = 1;
   size_peratom_cols = HYDRO_COLS;

@@ -114,7 +114,7 @@ class FixLbeD3Q19 : public Fix {
   bigint fluid_steps = 0;                   // fluid steps done by this fix instance
   bigint fluid_steps_at_setup = 0;
   double time_fluid = 0.0, time_coupling = 0.0;    // this run, seconds
-  int collision_trt = 0;
+  int collision_trt = -1;     // 1: TRT, 0: BGK; -1 until chosen (default: TRT with psm, else BGK)
   double mach_max = 1.0;      // a larger lattice Mach number stops the run (guard error)
   int guard_warn = 0;         // guard warn: a warning instead (once per run)
   int mach_warned = 0;        // this run has warned about a Mach number above 0.1 sqrt(3)
@@ -133,12 +133,14 @@ class FixLbeD3Q19 : public Fix {
   // couple none|psm|drag and the options of the modes
   std::string couple_mode = "none";
   int psm_subcells = 6;           // couple psm: sub-cells per direction for the cell-sphere overlap
-  int drag_pressure = 1;          // couple drag: pressure-gradient force -V_p grad p on automata
+  int couple_pressure = 1;        // the fluid's pressure on the automata: drag -V_p grad p, psm the
+                                  // hydrostatic part (buoyancy of the body force)
   int drag_displace = 0;          // couple drag: fluid volume displaced by the automata (-d eps/dt)
   int drag_implicit = 1;          // couple drag: free automata respond in the fluid's implicit drag
   double drag_viscosity = 0.0;    // couple drag: the drag law's viscosity (0: rho nu)
   std::string drag_only_keyword;    // a couple-drag-only keyword given (for the check)
   std::string psm_only_keyword;     // a psm-only keyword given (for the check)
+  bool pressure_given = false;      // keyword pressure given (needs a coupling)
   std::unique_ptr<LbeCoupling> coupling;
   int hydro_rows = 0;    // rows of hydro allocated
 

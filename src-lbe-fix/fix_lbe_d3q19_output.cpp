@@ -205,6 +205,11 @@ void FixLbeD3Q19::restart(char *buf)
       error->all(FLERR, "fix lbe_d3q19: restart file has {} x {} x {} nodes, this fix {} x {} x {}",
                  int(values[1]), int(values[2]), int(values[3]), global_cells[0], global_cells[1],
                  global_cells[2]);
+  if (int(values[4]) != collision_trt && comm->me == 0)
+    error->warning(FLERR,
+                   "fix lbe_d3q19: the fluid of the restart ran with {}, this fix collides with {} "
+                   "(couple psm's default is trt; name collision to keep the restart's)",
+                   values[4] != 0.0 ? "trt" : "bgk", collision_trt ? "trt" : "bgk");
   if (values[0] == LBE_FILE_MAGIC) {
     std::string name(size_t(values[5]), ' ');
     for (size_t c = 0; c < name.size(); c++) name[c] = char(int(values[6 + c]));

@@ -104,11 +104,13 @@ bool LbeCouplingDrag::responds(int i) const
 /* ----------------------------------------------------------------------
    the 8 nodes around atom i (owned or ghost) and their weights: local node indices, -1 for
    nodes this rank does not own; false if it touches none of them for sure.  rates (value
-   stencil only): the weights' rates of change v . grad w from the atom's velocity
+   stencil only): the weights' rates of change v . grad w from the atom's velocity.  value
+   (value stencil only): also keeps the weights per dimension and where the gradient stencil
+   of a dimension has the same nodes (density_gradient)
 ------------------------------------------------------------------------- */
 
-bool LbeCouplingDrag::stencil(int i, long *nodes, double *weights, int gradient_dim,
-                              double *rates) const
+bool LbeCouplingDrag::stencil(int i, long *nodes, double *weights, int gradient_dim, double *rates,
+                              Stencil *value) const
 {
   const double dx = fix.units.dx;
   // ghost copies farther than 2 dx from this sub-domain touch none of its nodes (the gradient
@@ -121,6 +123,13 @@ bool LbeCouplingDrag::stencil(int i, long *nodes, double *weights, int gradient_
     const double s = (atom->x[i][d] - domain->boxlo[d]) / dx;
     st[d] = d == gradient_dim ? LbeDrag::gradient1(s, domain->periodicity[d], fix.global_cells[d])
                               : LbeDrag::stencil1(s, domain->periodicity[d], fix.global_cells[d]);
+    if (value) {
+      const LbeDrag::Stencil1 g =
+          LbeDrag::gradient1(s, domain->periodicity[d], fix.global_cells[d]);
+      value->same_cell[d] = g.g[0] == st[d].g[0] && g.g[1] == st[d].g[1];
+      value->axis[d][0] = st[d].w[0];
+      value->axis[d][1] = st[d].w[1];
+    }
   }
   int m = 0;
   for (int c = 0; c < 2; c++)
@@ -156,6 +165,36 @@ void LbeCouplingDrag::map(bool first)
   node_drag_inputs();
 }
 
+// this rank's part of the gradient of the density's trilinear interpolant along d at atom i
+// (per dx): on the nodes of its value stencil (weights -1, +1 along d, the value weights
+// across, multiplied in the same order as stencil() does), or next to a wall on the gradient
+// stencil's own nodes
+double LbeCouplingDrag::density_gradient(const Stencil &st, int i, int d) const
+{
+  const auto &rho_node = fix.node_density();
+  double sum = 0.0;
+  if (!st.same_cell[d]) {
+    long nodes[8];
+    double weights[8];
+    stencil(i, nodes, weights, d);
+    for (int m = 0; m < 8; m++)
+      if (nodes[m] >= 0) sum += weights[m] * rho_node[nodes[m]];
+    return sum;
+  }
+  int m = 0;
+  for (int c = 0; c < 2; c++)
+    for (int b = 0; b < 2; b++)
+      for (int a = 0; a < 2; a++, m++) {
+        if (st.nodes[m] < 0) continue;
+        const int corner[3] = {a, b, c};
+        double w[3];
+        for (int e = 0; e < 3; e++)
+          w[e] = e == d ? (corner[e] ? 1.0 : -1.0) : st.axis[e][corner[e]];
+        sum += w[0] * w[1] * w[2] * rho_node[st.nodes[m]];
+      }
+  return sum;
+}
+
 // the automata's stencils of this fluid step (nothing here for atoms out of the group or
 // touching none of this rank's nodes)
 void LbeCouplingDrag::build_stencils()
@@ -165,7 +204,11 @@ void LbeCouplingDrag::build_stencils()
   for (int i = 0; i < nall; i++) {
     Stencil &st = stencils[i];
     st.touches = (atom->mask[i] & fix.groupbit) &&
-                 stencil(i, st.nodes, st.weights, -1, displace ? st.rates : nullptr);
+                 stencil(i, st.nodes, st.weights, -1, displace ? st.rates : nullptr, &st);
+    // a ghost copy beyond half a cell of the sub-domain touches none of its nodes (unless a
+    // gradient stencil next to a wall takes other nodes): nothing to do for it
+    if (st.touches && std::all_of(st.nodes, st.nodes + 8, [](long n) { return n < 0; }))
+      st.touches = !(st.same_cell[0] && st.same_cell[1] && st.same_cell[2]);
     if (!st.touches) std::fill(st.nodes, st.nodes + 8, -1L);
   }
 }
@@ -181,7 +224,7 @@ void LbeCouplingDrag::porosity()
   for (size_t i = 0; i < stencils.size(); i++) {
     const Stencil &st = stencils[i];
     if (!st.touches) continue;
-    const double volume = 4.0 / 3.0 * PI * std::pow(atom->radius[i], 3);
+    const double r = atom->radius[i], volume = 4.0 / 3.0 * PI * r * r * r;
     for (int m = 0; m < 8; m++) {
       if (st.nodes[m] < 0) continue;
       solid[st.nodes[m]] += st.weights[m] * volume;
@@ -205,8 +248,6 @@ void LbeCouplingDrag::interpolate()
   const double speed = fix.units.speed();
   const auto &u_node = fix.node_velocity();
   const auto &rho_node = fix.node_density();
-  long grad_nodes[8];
-  double grad_weights[8];
   interp.assign(size_t(INTERP_WIDTH) * atom->nmax, 0.0);
   for (size_t i = 0; i < stencils.size(); i++) {
     const Stencil &st = stencils[i];
@@ -220,11 +261,7 @@ void LbeCouplingDrag::interpolate()
       at[7] += st.weights[m] * rho_node[st.nodes[m]];
     }
     if (!pressure) continue;
-    for (int d = 0; d < 3; d++) {
-      stencil(int(i), grad_nodes, grad_weights, d);
-      for (int m = 0; m < 8; m++)
-        if (grad_nodes[m] >= 0) at[4 + d] += grad_weights[m] * rho_node[grad_nodes[m]];
-    }
+    for (int d = 0; d < 3; d++) at[4 + d] += density_gradient(st, int(i), d);
   }
   comm_stage = STAGE_INTERPOLATE;
   MCACompat::reverse_comm_fix(comm, &fix);
@@ -279,7 +316,7 @@ void LbeCouplingDrag::node_drag_inputs()
   double **v = atom->v;
   std::vector<double> sum(nodes, 0.0), cv_v(3 * nodes, 0.0), reaction(3 * nodes, 0.0);
   for (size_t i = 0; i < stencils.size(); i++) {
-    if (cv[i] == 0.0) continue;
+    if (cv[i] == 0.0 || !stencils[i].touches) continue;
     const Stencil &st = stencils[i];
     for (int m = 0; m < 8; m++) {
       const long node = st.nodes[m];
@@ -403,7 +440,7 @@ void LbeCouplingDrag::forces()
   const double force_scale = fix.units.force_from_lattice();
   clear_hydro();
   for (size_t i = 0; i < stencils.size(); i++) {
-    if (cv[i] == 0.0) continue;
+    if (cv[i] == 0.0 || !stencils[i].touches) continue;
     const Stencil &st = stencils[i];
     double *h = fix.hydro[i];
     for (int m = 0; m < 8; m++) {

@@ -84,16 +84,19 @@ class LbeCouplingDrag : public LbeCoupling {
   struct Stencil {
     long nodes[8];
     double weights[8];
-    double rates[8];    // d weight / dt from the automaton's velocity
-    bool touches;       // in the group and near enough to this rank's nodes
+    double rates[8];      // d weight / dt from the automaton's velocity
+    double axis[3][2];    // the weights per dimension (weights = their products)
+    bool same_cell[3];    // the gradient along d takes these nodes (not next to a wall)
+    bool touches;         // in the group and near enough to this rank's nodes
   };
   std::vector<Stencil> stencils;
   // what the per-atom communication carries now
   enum { STAGE_HYDRO, STAGE_INTERPOLATE, STAGE_DRAG_COEFFICIENT };
   int comm_stage = STAGE_HYDRO;
 
-  bool stencil(int i, long *nodes, double *weights, int gradient_dim = -1,
-               double *rates = nullptr) const;
+  bool stencil(int i, long *nodes, double *weights, int gradient_dim = -1, double *rates = nullptr,
+               Stencil *value = nullptr) const;
+  double density_gradient(const Stencil &st, int i, int d) const;
   void build_stencils();
   void porosity();
   void interpolate();

@@ -19,8 +19,8 @@ using namespace LAMMPS_NS;
 
 /* ---------------------------------------------------------------------- */
 
-LbeCouplingPSM::LbeCouplingPSM(LAMMPS *lmp, FixLbeD3Q19 &fix, int subcells)
-    : LbeCoupling(lmp, fix), subcells(subcells)
+LbeCouplingPSM::LbeCouplingPSM(LAMMPS *lmp, FixLbeD3Q19 &fix, int subcells, bool buoyancy)
+    : LbeCoupling(lmp, fix), subcells(subcells), buoyancy(buoyancy)
 {
   if (double(fix.n[0]) * fix.n[1] * fix.n[2] > double(UINT32_MAX))
     error->one(FLERR,
@@ -130,32 +130,55 @@ LbeCouplingPSM::SolidNode LbeCouplingPSM::solid_node(size_t &m) const
 
 /* ----------------------------------------------------------------------
    after the fluid collision of a row: the PSM correction of its covered nodes, and the
-   reaction on the covering automata (force from lattice momentum per fluid step)
+   reaction on the covering automata (force from lattice momentum per fluid step).  With
+   buoyancy the covered share of the node's body force rho a is the reaction of the automata's
+   buoyancy: they get -min(eps, 1) rho a (Archimedes, summed over the cells an automaton covers)
 ------------------------------------------------------------------------- */
 
 void LbeCouplingPSM::finish_row(const D3Q19::Row &row, D3Q19::Relaxation relax, size_t node0)
 {
   const double force_scale = fix.units.force_from_lattice();
-  double **x = atom->x;
+  double accel[3];
+  for (int d = 0; d < 3; d++)
+    accel[d] = fix.units.acceleration_to_lattice(fix.body_acceleration()[d]);
+  const double lift = buoyancy ? 1.0 : 0.0;
   for (; next_solid < solid_nodes.size() && solid_nodes[next_solid].node < node0 + size_t(row.nx);
        next_solid++) {
     const SolidNode &s = solid_nodes[next_solid];
+    const int i = int(s.node - node0);
+    // the correction drives j / rho to u_s - a/2: the fluid's physical velocity
+    // u* = (j + F/2) / rho then equals the solid's (EDM forcing)
+    const double target[3] = {s.us[0] - 0.5 * accel[0], s.us[1] - 0.5 * accel[1],
+                              s.us[2] - 0.5 * accel[2]};
     double to_fluid[3];
-    D3Q19::psm_correct(row.fin, row.fout, int(s.node - node0), relax, s.B, s.us, to_fluid);
-    double xnode[3];
-    fix.node_position(s.node, xnode);
-    for (int m = s.first; m < s.first + s.count; m++) {
-      const Cover &cv = covers[m];
-      const double share = -force_scale * cv.eps / s.eps_sum;
-      const double F[3] = {share * to_fluid[0], share * to_fluid[1], share * to_fluid[2]};
-      const double *X = x[cv.atom];
-      const double r[3] = {xnode[0] - X[0], xnode[1] - X[1], xnode[2] - X[2]};
-      double *h = fix.hydro[cv.atom];
-      for (int d = 0; d < 3; d++) h[d] += F[d];
-      h[3] += r[1] * F[2] - r[2] * F[1];
-      h[4] += r[2] * F[0] - r[0] * F[2];
-      h[5] += r[0] * F[1] - r[1] * F[0];
-    }
+    D3Q19::psm_correct(row.fin, row.fout, i, relax, s.B, target, to_fluid);
+    // the automata get -to_fluid, and with buoyancy -min(eps, 1) rho a
+    const double solid_weight = lift * std::min(s.eps_sum, 1.0) * row.rho[i];
+    const double to_solid[3] = {-to_fluid[0] - solid_weight * accel[0],
+                                -to_fluid[1] - solid_weight * accel[1],
+                                -to_fluid[2] - solid_weight * accel[2]};
+    add_to_covers(s, to_solid, force_scale);
+  }
+}
+
+// the lattice momentum per fluid step the covers of node s receive, shared by their eps, as
+// force and torque about each automaton's centre
+void LbeCouplingPSM::add_to_covers(const SolidNode &s, const double *momentum, double force_scale)
+{
+  double **x = atom->x;
+  double xnode[3];
+  fix.node_position(s.node, xnode);
+  for (int m = s.first; m < s.first + s.count; m++) {
+    const Cover &cv = covers[m];
+    const double share = force_scale * cv.eps / s.eps_sum;
+    const double F[3] = {share * momentum[0], share * momentum[1], share * momentum[2]};
+    const double *X = x[cv.atom];
+    const double r[3] = {xnode[0] - X[0], xnode[1] - X[1], xnode[2] - X[2]};
+    double *h = fix.hydro[cv.atom];
+    for (int d = 0; d < 3; d++) h[d] += F[d];
+    h[3] += r[1] * F[2] - r[2] * F[1];
+    h[4] += r[2] * F[0] - r[0] * F[2];
+    h[5] += r[0] * F[1] - r[1] * F[0];
   }
 }
 

@@ -11,6 +11,10 @@
      3. forces: ghost automata's shares are reverse-communicated to their owners.
    The force acts on the automata at every MD step until the next fluid step, so over a fluid
    step the automata receive exactly the impulse the fluid lost.
+   With pressure yes the body force of the fluid is gravity: each covered node's share
+   min(eps, 1) of it is the reaction of the buoyancy its automata get from the fluid around
+   them, -min(eps, 1) rho a per node (the lattice's pressure field is hydrostatic through the
+   solid, so the node correction passes no buoyancy on; doc/fix_lbe_d3q19.rst).
 ------------------------------------------------------------------------- */
 
 #ifndef LMP_LBE_COUPLING_PSM_H
@@ -26,7 +30,7 @@ namespace LAMMPS_NS {
 
 class LbeCouplingPSM : public LbeCoupling {
  public:
-  LbeCouplingPSM(LAMMPS *lmp, FixLbeD3Q19 &fix, int subcells);
+  LbeCouplingPSM(LAMMPS *lmp, FixLbeD3Q19 &fix, int subcells, bool buoyancy);
   const char *name() const override { return "psm"; }
   void check_setup() override;
   void map(bool first) override;
@@ -35,7 +39,8 @@ class LbeCouplingPSM : public LbeCoupling {
   double memory_usage() const override;
 
  private:
-  int subcells;    // sub-cells per direction for the cell-sphere overlap
+  int subcells;     // sub-cells per direction for the cell-sphere overlap
+  bool buoyancy;    // the body force is gravity: the automata get its hydrostatic buoyancy
   struct Cover {
     std::uint32_t node;    // local node covered (a rank holds fewer than 2^32 nodes: checked)
     int atom;              // local or ghost index of the automaton
@@ -58,6 +63,7 @@ class LbeCouplingPSM : public LbeCoupling {
   void cover_cells(int i);
   void group_covers_by_node();
   SolidNode solid_node(size_t &m) const;
+  void add_to_covers(const SolidNode &s, const double *momentum, double force_scale);
 };
 
 }    // namespace LAMMPS_NS

@@ -3,7 +3,9 @@
    References: the sphere volume for the cell overlaps; momentum bookkeeping of the node
    correction (exact); drag on a simple cubic array of fixed spheres vs Zick & Homsy (1982);
    Darcy flow through random packings vs Kozeny-Carman; ten Cate's settling sphere; momentum
-   of fluid + automata conserved; the same state on 1, 2 and 4 ranks; restarts.
+   of fluid + automata conserved; the same state on 1, 2 and 4 ranks; restarts; Archimedes'
+   buoyancy from the fluid's gravity (pressure yes) at any tau, and a settling sphere given its
+   full weight and the fluid gravity against one given its net weight.
 ------------------------------------------------------------------------- */
 
 #include "lbe_psm.h"
@@ -161,8 +163,10 @@ TEST_F(LbePsm, DragOnCubicArrayMatchesZickHomsy)
   const double g = 1e-6, nu = 1.0 / 6.0;    // tau = 1
   for (Case cs : {Case{0.064, 2.810}, Case{0.125, 4.292}}) {
     const double a = L * std::cbrt(3.0 * cs.c / (4.0 * PI));
+    // the body force stands for Zick & Homsy's mean pressure gradient, which acts on the
+    // spheres too (pressure no: the spheres take all of it, not the drag of gravity alone)
     make_box(L, {{L / 2.0, L / 2.0, L / 2.0, 2 * a}},
-             "nu " + num(nu) + " force " + num(g) + " 0 0 couple psm");
+             "nu " + num(nu) + " force " + num(g) + " 0 0 couple psm pressure no");
     // the flow relaxes with a time constant of ~350 steps (c = 0.064)
     command("run 3000 post no");
     const double U1 = mean_velocity_x();
@@ -178,6 +182,48 @@ TEST_F(LbePsm, DragOnCubicArrayMatchesZickHomsy)
                 K, cs.K, 100.0 * (K / cs.K - 1.0));
     command("clear");
   }
+}
+
+// the drag's dependence on tau (couple psm's default collision, TRT): simple cubic array at
+// c = 0.064, a = 7.95 dx (L = 32), tau = 0.6, 1, 1.5: K within 5 % of its mean over the three
+// (measured 2.755, 2.715, 2.670: 3.1 % max - min), and each within 10 % of
+// Zick & Homsy (measured -1.9 % to -5.0 %).  The spread falls as ~1/a^2 (TRT, the same c: 11 %
+// at a = 4 dx, 5.4 % at 6 dx, 3.1 % at 8 dx); BGK gives 14.8 % at 6 dx (2.78, 2.62, 2.40), Lambda
+// from 1/16 to 1/2 changes TRT's by < 0.5 %: the rest comes from the weight B(eps, tau) of the
+// cut cells.  The flow starts from rest; K converges faster than U: checked steady to 5e-3 over
+// the last sixth of the run (then within ~0.5 % of the steady K)
+TEST_F(LbePsm, DragVariesLessThanFivePercentOverTau)
+{
+  if (nprocs > 1) GTEST_SKIP() << "analytic case on one rank (decomposition tested below)";
+#ifdef __SANITIZE_ADDRESS__
+  // the code path of DragOnCubicArrayMatchesZickHomsy, three runs to a steady state: ~2 min of
+  // the sanitized tier, where only memory and undefined behaviour are checked
+  GTEST_SKIP() << "physics only: the plain and LAMMPS 2025 builds run it";
+#endif
+  const int L = 32;
+  const double g = 1e-6, c = 0.064, K_zh = 2.810;
+  const double a = L * std::cbrt(3.0 * c / (4.0 * PI));
+  std::vector<double> Ks;
+  for (double tau : {0.6, 1.0, 1.5}) {
+    const double nu = (tau - 0.5) / 3.0;
+    const int steps = int(std::lround(12000 * (1.0 / 30.0) / nu));
+    make_box(L, {{L / 2.0, L / 2.0, L / 2.0, 2 * a}},
+             "nu " + num(nu) + " force " + num(g) + " 0 0 couple psm pressure no");
+    command("run " + std::to_string(steps * 5 / 6) + " post no");
+    const double K1 = vector(6) / (6.0 * PI * nu * a * mean_velocity_x());
+    command("run " + std::to_string(steps - steps * 5 / 6) + " post no");
+    const double K = vector(6) / (6.0 * PI * nu * a * mean_velocity_x());
+    ASSERT_NEAR(K1 / K, 1.0, 5e-3) << "not steady, tau = " << tau;
+    EXPECT_NEAR(K / K_zh, 1.0, 0.10) << "tau = " << tau;
+    std::printf("[ info ] psm, cubic array c = %.3f a = %.2f dx, tau = %.1f (TRT): K = %.4f, "
+                "Zick & Homsy %.3f (%+.1f %%)\n",
+                c, a, tau, K, K_zh, 100.0 * (K / K_zh - 1.0));
+    Ks.push_back(K);
+    command("clear");
+  }
+  const auto range = std::minmax_element(Ks.begin(), Ks.end());
+  const double mean = (Ks[0] + Ks[1] + Ks[2]) / 3.0;
+  EXPECT_LT((*range.second - *range.first) / mean, 0.05);
 }
 
 // Darcy flow through fixed random packings (porosity 0.5 and 0.6, resolved: D = 6 and 9 dx, the
@@ -224,6 +270,98 @@ TEST_F(LbePsm, DarcyThroughARandomPackingConvergesAtSecondOrder)
                 "Kozeny-Carman\n",
                 eps, limit);
   }
+}
+
+/* ----------------------------------------------------------------------
+   gravity on the fluid (pressure yes): the lattice's pressure is hydrostatic through a
+   covered node too, so the node correction passes no buoyancy on; the covered share of the
+   node's body force is the buoyancy's reaction, and the automata get -min(eps, 1) rho g.
+   The gravity is ramped up over 2000 steps (half a cosine): a sudden start rings the column's
+   acoustic mode, which decays over ~10^4 steps at tau = 0.6.
+------------------------------------------------------------------------- */
+
+class LbePsmGravity : public LbePsm {
+ protected:
+  static constexpr double g = 1e-5;
+  // closed column (periodic in x and y), one sphere R = 4 dx off the lattice's symmetry
+  void make_column(int height, double z, double tau, const std::string &couple_args,
+                   bool fluid_gravity, const std::string &weight = "")
+  {
+    commands({"units lj", "atom_style sphere", "atom_modify map array", "boundary p p f",
+              "region box block 0 20 0 20 0 " + std::to_string(height), "create_box 1 box",
+              "create_atoms 1 single 10.3 9.8 " + num(z) + " units box",
+              "set atom 1 diameter 8.0 density 3.0", "comm_modify vel yes cutoff 6", "timestep 1.0",
+              "variable ramp equal step/" + std::to_string(RAMP),
+              "variable g equal " + num(g) + "*0.5*(1-cos(PI*(v_ramp*(v_ramp<1)+(v_ramp>=1))))",
+              "variable gfluid equal -v_g"});
+    if (!weight.empty())
+      commands({"fix weight all addforce 0 0 " + weight, "fix move all nve/sphere"});
+    command("fix lb all lbe_d3q19 dx 1.0 rho 1.0 nu " + num((tau - 0.5) / 3.0) +
+            (fluid_gravity ? " force 0 0 v_gfluid" : "") + " wall zlo wall zhi couple psm " +
+            couple_args);
+  }
+  static constexpr int RAMP = 2000;
+  double archimedes() const { return g * 4.0 / 3.0 * PI * 64.0; }    // rho0 g V, R = 4
+  double sphere_vz()
+  {
+    double vz = 0.0, sum = 0.0;
+    if (lmp->atom->nlocal) vz = lmp->atom->v[0][2];
+    MPI_Allreduce(&vz, &sum, 1, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+    return sum;
+  }
+};
+
+// a fixed sphere in a closed column gets rho0 g V: within 1 %, the error of the sphere's volume
+// in the cell fractions (K = 6, R = 4; measured +0.043 %), the same at tau 0.6, 1, 1.5 to 1e-4
+// (measured 3e-6), and the fluid stays at rest (Mach < 1e-8; measured 3e-11: with the
+// correction driving j / rho instead of u* to the solid's velocity the fluid inside moved at
+// g dt/2, Mach 8.7e-6, and the sphere got a spurious 4 % of Archimedes on top).  Without
+// buoyancy (pressure no) the sphere gets nothing of it (< 1e-3: measured 1e-6).
+TEST_F(LbePsmGravity, FixedSphereGetsArchimedesBuoyancyAtAnyTau)
+{
+  std::vector<double> lift;
+  for (double tau : {0.6, 1.0, 1.5}) {
+    make_column(24, 12.2, tau, "", true);
+    command("run " + std::to_string(2 * RAMP) + " post no");
+    const double F = vector(8);
+    EXPECT_NEAR(F / archimedes(), 1.0, 0.01) << "tau = " << tau;
+    EXPECT_LT(vector(5), 1e-8) << "spurious current, tau = " << tau;
+    lift.push_back(F / archimedes());
+    if (me == 0)
+      std::printf("[ info ] psm, fixed sphere R = 4 dx, tau = %.1f: buoyancy %.6f x rho g V, "
+                  "Mach %.2g\n",
+                  tau, F / archimedes(), vector(5));
+    command("clear");
+  }
+  const auto spread = std::minmax_element(lift.begin(), lift.end());
+  EXPECT_LT(*spread.second - *spread.first, 1e-4);
+  make_column(24, 12.2, 1.0, "pressure no", true);
+  command("run " + std::to_string(2 * RAMP) + " post no");
+  EXPECT_LT(std::fabs(vector(8)) / archimedes(), 1e-3) << "pressure no";
+}
+
+// the two ways of giving a settling sphere its weight agree: its full weight m g with gravity on
+// the fluid (pressure yes) and its net weight (m - rho V) g with none.  Density ratio 3, Re
+// ~0.01; the gravity of both ramped over 500 steps.  Velocity at 2000 steps (~terminal) within
+// 1 % (measured +0.43 %: the lattice fluid's hydrostatic compression, 3 g H = 1.4e-3, and the
+// sphere's volume in the cell fractions differ between the two); with pressure no and fluid gravity
+// the sphere would settle 1.5 x faster, under its full weight
+TEST_F(LbePsmGravity, FullWeightWithFluidGravitySettlesAsNetWeight)
+{
+  double v[2];
+  for (int full = 0; full < 2; full++) {
+    make_column(48, 34.2, 1.0, "", full == 1, full ? "v_wfull" : "v_wnet");
+    commands({"variable ramp equal step/500", "variable wfull equal -v_g*mass(all)",
+              "variable wnet equal -v_g*(mass(all)-4/3*PI*64)", "run 2000 post no"});
+    v[full] = sphere_vz();
+    command("clear");
+  }
+  EXPECT_LT(v[0], 0.0);
+  EXPECT_NEAR(v[1] / v[0], 1.0, 0.01);
+  if (me == 0)
+    std::printf("[ info ] psm, settling sphere: full weight + fluid gravity %.6g, net weight "
+                "%.6g (%+.2f %%)\n",
+                v[1], v[0], 100.0 * (v[1] / v[0] - 1.0));
 }
 
 /* ----------------------------------------------------------------------

@@ -15,6 +15,8 @@ fluid() {    # fluid NP ARGS...: the "fluid:" line of a run
   local np=$1; shift
   out=$("${launcher[@]}" -np "$np" "$lmp" -log none -echo none -in lbe_restart.in "$@" 2>&1) || {
     echo "FAIL: $np ranks $*"; echo "$out" | grep -B2 -A3 ERROR | head; exit 1; }
+  ! grep -q "WARNING: fix lbe_d3q19: the fluid of the restart" <<<"$out" ||
+    { echo "FAIL: a warning about the collision with the same collision ($np ranks $*)" >&2; exit 1; }
   grep "^fluid:" <<<"$out"
 }
 whole1=$(fluid 1 -var stage whole)
@@ -29,6 +31,11 @@ echo "unsplit, 4 ranks:       $whole4"
 echo "written on 2, read on 4: $cont4"
 [ "$whole1" = "$cont1" ] || { echo "FAIL: 1 rank"; exit 1; }
 [ "$whole4" = "$cont4" ] || { echo "FAIL: 4 ranks"; exit 1; }
+# a fix that collides otherwise than the restart's fluid says so
+out=$("${launcher[@]}" -np 1 "$lmp" -log none -echo none -in lbe_restart.in -var stage second \
+      -var name $p -var collision trt 2>&1) || { echo "FAIL: read with collision trt"; exit 1; }
+grep -q "WARNING: fix lbe_d3q19: the fluid of the restart ran with bgk, this fix collides with trt" \
+  <<<"$out" || { echo "FAIL: no warning about the other collision"; exit 1; }
 # a restart without its fluid file stops with an error that names the file
 rm -f $p.restart.lbe
 out=$("${launcher[@]}" -np 1 "$lmp" -log none -echo none -in lbe_restart.in -var stage second \

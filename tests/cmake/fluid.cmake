@@ -27,7 +27,7 @@ foreach(np 1 2)
       "args|dx 1.0 rho 1.0 nu 0.1 wall zlo wall zhi couple ibm|couple must be none, psm or drag, got ibm"
       "args|dx 1.0 rho 1.0 nu 0.1 wall zlo wall zhi couple psm subcells 0|subcells must be between 1 and 32, got 0"
       "args|dx 1.0 rho 1.0 nu 0.1 wall zlo wall zhi couple psm|couple psm requires atoms with radius, omega and torque"
-      "args|dx 1.0 rho 1.0 nu 0.1 wall zlo wall zhi couple psm pressure no|keyword pressure applies to couple drag only"
+      "args|dx 1.0 rho 1.0 nu 0.1 wall zlo wall zhi pressure no|keyword pressure applies to couple psm or drag only"
       "args|dx 1.0 rho 1.0 nu 0.1 wall zlo wall zhi couple drag pressure maybe|pressure must be yes or no, got maybe"
       "args|dx 1.0 rho 1.0 nu 0.1 wall zlo wall zhi couple psm displace no|keyword displace applies to couple drag only"
       "args|dx 1.0 rho 1.0 nu 0.1 wall zlo wall zhi couple drag displace 1|displace must be yes or no, got 1"
