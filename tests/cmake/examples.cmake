@@ -128,6 +128,15 @@ mca_add_example(example.tillage tillage "MCA_PLOT_ARGS='--check 0.6 1.25'"
 mca_add_example(example.seepage seepage "MCA_PLOT_ARGS='--check 0.3'"
                 "" "-var nx 3 -var nlayer 4 -var nh 9 -var ramp_time 0.02" 1800)
 
+# one-dimensional consolidation of a saturated elastic layer under a step load (couple drag,
+# displace yes) against Terzaghi's series: the degree of consolidation at T_v = 0.1, 0.5, 1
+# within 10 % (the issue's target; measured +4.6, +1.7, +0.7 %: the drained boundary is smeared
+# over a lattice cell, 2 d) and the excess pore pressure of every row at T_v = 0.1, 0.2, 0.5, 1
+# within 0.05 sigma of the isochrones (measured 0.035, 0.025, 0.013, 0.006); 2 ranks give the
+# same curve to 1e-12 (measured once)
+mca_add_example(example.consolidation consolidation "MCA_PLOT_ARGS='--check 0.10 0.05'"
+                "" "-var nz 8 -var tvmax 0.3" 600)
+
 # drained triaxial compression (potentials/soil_mohr.mca): the clay's Mohr-Coulomb fit of three
 # tests (sigma_3 = 0, 25, 50 kPa) against the calibration targets c = 15.9 kPa, phi = 25 deg:
 # 10 % and 3 deg (seed 4711 gives 16.8 kPa, 26.6 deg, seed 11 16.5 kPa, 25.2 deg; the test is of
@@ -140,3 +149,9 @@ mca_add_example(example.seepage seepage "MCA_PLOT_ARGS='--check 0.3'"
 mca_add_example(example.triaxial triaxial
                 "MCA_CLAY_SLOW_RATE=0.01875 MCA_PLOT_ARGS='--check-clay 15.9e3 25 0.10 3 --check-clay-ratio 6 --check-rate 0.05 --check-sand 30 38 10e3'"
                 "MCA_CLAY_SIGMA3=25e3 MCA_SAND_SIGMA3=25e3" "-var nx 4 -var nz 8 -var rate 0.6" 1800)
+# the two longest of the full tier (850 s and 590 s of its ~1400 s on the 2-core VM) start first:
+# ctest runs a fresh build's tests in descending COST, otherwise in the order they were added
+if(NOT MCA_SANITIZE)
+  set_tests_properties(example.triaxial PROPERTIES COST 850)
+  set_tests_properties(example.tillage PROPERTIES COST 590)
+endif()
