@@ -11,18 +11,22 @@
 #   scripts/run-tests.sh --sanitize    # AddressSanitizer + UndefinedBehaviorSanitizer build
 #   scripts/run-tests.sh --lammps2025  # against LAMMPS 4 Feb 2025 (Debian 13's source, built
 #                                      # once and cached: about 5 minutes on 2 cores)
+#   scripts/run-tests.sh --quick ...   # without the 4-rank runs and the 2-rank bad-input table
+#                                      # (their code paths run on 1 and 2 ranks; what CI runs
+#                                      # with the sanitized and the LAMMPS 2025 builds)
 # --full and --long combine with either build.  The plugin tests need a LAMMPS with PKG_PLUGIN; it is
 # built once from the same Debian source and cached (about 3 minutes on 2 cores the first time;
 # MCA_SKIP_PLUGIN_HOST=1 skips).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
-tier=(-LE full); build_opts=()
+tier=(-LE full); build_opts=(); quick=()
 for arg in "$@"; do
   case "$arg" in
     --full) tier=() ;;
     --long) tier=(-L full) ;;
     --sanitize | --lammps2025) build_opts=("$arg") ;;
-    *) echo "run-tests.sh: unknown option '$arg' (allowed: --full --long --sanitize --lammps2025)" >&2
+    --quick) quick=(-E '[.]np4$|^badinput[.]np2$') ;;
+    *) echo "run-tests.sh: unknown option '$arg' (allowed: --full --long --sanitize --lammps2025 --quick)" >&2
        exit 2 ;;
   esac
 done
@@ -37,4 +41,4 @@ case "${build_opts[0]:-}" in
 esac
 "$root/scripts/build.sh" "${build_opts[@]}"
 cd "$dir"
-ctest --output-on-failure -j "$(nproc)" "${tier[@]}"
+ctest --output-on-failure -j "$(nproc)" "${tier[@]}" "${quick[@]}"

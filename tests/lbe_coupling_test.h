@@ -24,6 +24,16 @@ namespace MCATest {
 constexpr double PI = 3.14159265358979323846;
 }    // namespace MCATest
 
+// The sanitized build checks memory and undefined behaviour, ~10x slower: a case that only runs
+// a code path of the shorter cases to a physical result (steady states, convergence series) is
+// left to the plain and LAMMPS 2025 builds there.
+#ifdef __SANITIZE_ADDRESS__
+#define MCA_PHYSICS_ONLY(what)                                                                     \
+  GTEST_SKIP() << "physics only (" what "): the plain and LAMMPS 2025 builds run it"
+#else
+#define MCA_PHYSICS_ONLY(what) static_cast<void>(0)
+#endif
+
 /* ----------------------------------------------------------------------
    fluid with spheres (atom_style sphere, lattice units: dx = dt = 1, rho = 1)
 ------------------------------------------------------------------------- */

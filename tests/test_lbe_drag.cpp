@@ -249,6 +249,7 @@ TEST_F(LbeDragCoupling, ImplicitDragOnTetheredAutomataKeepsTheFixedBedPermeabili
 TEST_F(LbeDragCoupling, SeepageThroughABedLayerMatchesErgun)
 {
   if (nprocs > 1) GTEST_SKIP() << "analytic case on one rank";
+  MCA_PHYSICS_ONLY("a steady state of DarcyPermeabilityOfAFixedBed's code path");
   const int L = 4, H = 32, Lb = 16, m = 6;
   const double d = 0.6, nu = 0.05, g = 1e-7, a = double(L) / m;
   commands({"units lj", "atom_style sphere", "atom_modify map array", "boundary p p p",
@@ -291,6 +292,7 @@ TEST_F(LbeDragCoupling, SeepageThroughABedLayerMatchesErgun)
 TEST_F(LbeDragCoupling, DarcyThroughARandomPackingMatchesErgun)
 {
   if (nprocs > 1) GTEST_SKIP() << "analytic case on one rank";
+  MCA_PHYSICS_ONLY("steady states of DarcyPermeabilityOfAFixedBed's code path");
   const double nu = 0.1, g = 1e-7, d = 0.5;
   for (double phi : {0.5, 0.4}) {
     const double eps = make_random_packing(

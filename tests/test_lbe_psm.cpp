@@ -156,6 +156,7 @@ TEST(PsmKernel, CorrectionExchangesMomentumTowardsTheSolid)
 TEST_F(LbePsm, DragOnCubicArrayMatchesZickHomsy)
 {
   if (nprocs > 1) GTEST_SKIP() << "analytic case on one rank (decomposition tested below)";
+  MCA_PHYSICS_ONLY("steady states of the fixed-sphere path of LbePsmFree");
   struct Case {
     double c, K;
   };
@@ -195,11 +196,7 @@ TEST_F(LbePsm, DragOnCubicArrayMatchesZickHomsy)
 TEST_F(LbePsm, DragVariesLessThanFivePercentOverTau)
 {
   if (nprocs > 1) GTEST_SKIP() << "analytic case on one rank (decomposition tested below)";
-#ifdef __SANITIZE_ADDRESS__
-  // the code path of DragOnCubicArrayMatchesZickHomsy, three runs to a steady state: ~2 min of
-  // the sanitized tier, where only memory and undefined behaviour are checked
-  GTEST_SKIP() << "physics only: the plain and LAMMPS 2025 builds run it";
-#endif
+  MCA_PHYSICS_ONLY("three steady states of DragOnCubicArrayMatchesZickHomsy's code path");
   const int L = 32;
   const double g = 1e-6, c = 0.064, K_zh = 2.810;
   const double a = L * std::cbrt(3.0 * c / (4.0 * PI));
@@ -240,6 +237,7 @@ TEST_F(LbePsm, DragVariesLessThanFivePercentOverTau)
 TEST_F(LbePsm, DarcyThroughARandomPackingConvergesAtSecondOrder)
 {
   if (nprocs > 1) GTEST_SKIP() << "convergence case on one rank";
+  MCA_PHYSICS_ONLY("a convergence series of fixed packings");
   const double nu = 1.0 / 6.0, g = 1e-6;    // tau = 1
   for (double phi : {0.5, 0.4}) {
     double excess[2], eps = 0.0;
@@ -319,6 +317,7 @@ class LbePsmGravity : public LbePsm {
 // buoyancy (pressure no) the sphere gets nothing of it (< 1e-3: measured 1e-6).
 TEST_F(LbePsmGravity, FixedSphereGetsArchimedesBuoyancyAtAnyTau)
 {
+  MCA_PHYSICS_ONLY("three steady states of FullWeightWithFluidGravity's code path");
   std::vector<double> lift;
   for (double tau : {0.6, 1.0, 1.5}) {
     make_column(24, 12.2, tau, "", true);
