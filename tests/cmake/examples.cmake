@@ -119,13 +119,14 @@ mca_add_example(example.tillage tillage "MCA_PLOT_ARGS='--check 0.6 1.25'"
                 "MCA_SHEAR_STRESSES='1e3 4e3' MCA_SHEAR_ARGS='-var nx 6 -var ny 4 -var nz 6 -var slip 0.1'"
                 "-var nx 16 -var nz 8 -var ndepth 3 -var travel 2" 3600)
 
-# seepage-induced failure (pair mca + fix lbe_d3q19 couple drag): the bonded layer's failure
-# load against the maximum tensile strain criterion with its measured constrained modulus and
-# the calibration tension test's strain at the peak (three packings, seeds 4711, 11, 22: +13.9,
-# +24.1, +8.7 %; a continuum estimate for a discrete network) and the cohesionless layer's heave
-# load against its submerged weight (Terzaghi; +9.1 %, +7.6 % for seeds 4711, 22; the seeds 11
-# and 22 measured with the explicit drag): 30 %.
-mca_add_example(example.seepage seepage "MCA_PLOT_ARGS='--check 0.3'"
+# seepage-induced failure (pair mca + fix lbe_d3q19 couple drag, water with the soil's
+# permeability): the bonded layer's failure load against the maximum tensile strain criterion
+# with its measured constrained modulus and the calibration tension test's strain at the peak
+# (+24.5 %; +8.7 to +24.1 % over three packings in an earlier setup; a continuum estimate for a
+# discrete network) and the Darcy fluxes against Ergun's (+9 %, +16 %: cell-scale porosity
+# fluctuations of the random packing): 30 %; the sand's heave against Terzaghi (seepage load at
+# zero effective stress +0.1 %, the fluid's hydraulic gradient -1.9 % of the critical): 5 %.
+mca_add_example(example.seepage seepage "MCA_PLOT_ARGS='--check 0.3 --check-heave 0.05'"
                 "" "-var nx 3 -var nlayer 4 -var nh 9 -var ramp_time 0.02" 1800)
 
 # one-dimensional consolidation of a saturated elastic layer under a step load (couple drag,
