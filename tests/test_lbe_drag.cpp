@@ -1,8 +1,9 @@
 /* ----------------------------------------------------------------------
    fix lbe_d3q19 couple drag: unresolved automata (smaller than a cell).  References:
-   momentum of fluid + automata conserved; Darcy permeability of fixed beds vs Ergun and
-   Kozeny-Carman; seepage through a bed layer; Archimedes in a hydrostatic column; the fluid
-   volume a moving layer displaces; the same state on 1, 2 and 4 ranks; restarts.
+   momentum of fluid + automata conserved; a grain settling in water at the drag law's
+   terminal velocity; Darcy permeability of fixed beds vs Ergun and Kozeny-Carman; seepage
+   through a bed layer; Archimedes in a hydrostatic column; the fluid volume a moving layer
+   displaces; the same state on 1, 2 and 4 ranks; restarts.
 ------------------------------------------------------------------------- */
 
 #include "lbe_coupling_test.h"
@@ -74,6 +75,60 @@ TEST_F(LbeDragCoupling, MomentumOfFluidAndAutomataIsConserved)
   }
   const auto ps = sphere_momentum();
   EXPECT_LT(std::fabs(ps[0]), 0.9 * std::fabs(p0[0])) << "no momentum went to the fluid";
+}
+
+// A 2 mm sand grain (rho_s = 2650 kg/m^3) settling in water (rho_f = 1000 kg/m^3, the drag
+// law's viscosity 1e-3 Pa s) in SI units: its velocity relative to the fluid must reach the
+// terminal velocity of the drag law, Schiller-Naumann's (Wen & Yu at porosity 1),
+// (rho_s - rho_f) g d^2 / (18 mu) = w (1 + 0.15 Re^0.687), Re = rho_f d w / mu, within 2 %: the
+// automaton's own volume lowers its node porosity by up to 0.42 % (d = 0.2 dx), which the
+// swarm factor eps^-2.65 turns into a velocity up to 0.7 % slower; the lattice's viscosity
+// (tau = 1, ~1e4 x the drag law's) keeps the fluid the grain drags along to ~1e-5 of w; the
+// grain relaxes in m / (C V) = 0.045 s, 1/11 of the run.  Pressure-gradient force off, the
+// grain's weight its submerged weight; an upward body force on the fluid balances it (no net
+// momentum).  nevery 5 and 50 (fluid steps 1e-4 and 1e-3 s), on every rank count
+TEST_F(LbeDragCoupling, SettlingGrainReachesTheDragLawsTerminalVelocityInWater)
+{
+  const double d = 0.002, rho_s = 2650.0, rho_f = 1000.0, mu = 1e-3, dx = 0.01, L = 0.06;
+  const double dt = 2e-5, g_sub = 9.81 * (1.0 - rho_f / rho_s);
+  const double m = rho_s * PI / 6.0 * d * d * d;
+  // terminal velocity of the drag law by bisection
+  const double stokes = (rho_s - rho_f) * 9.81 * d * d / (18.0 * mu);
+  double lo = 0.0, hi = stokes;
+  for (int it = 0; it < 200; it++) {
+    const double w = 0.5 * (lo + hi);
+    (w * (1.0 + 0.15 * std::pow(rho_f * d * w / mu, 0.687)) < stokes ? lo : hi) = w;
+  }
+  const double w_terminal = 0.5 * (lo + hi);
+  for (int nevery : {5, 50}) {
+    const double dt_f = nevery * dt, nu = (1.0 - 0.5) / 3.0 * dx * dx / dt_f;
+    const double balance = m * g_sub / (rho_f * (L * L * L - m / rho_s));
+    commands({"units si", "atom_style sphere", "atom_modify map array", "boundary p p p",
+              "region box block 0 " + num(L) + " 0 " + num(L) + " 0 " + num(L) + " units box",
+              "create_box 1 box", "create_atoms 1 single 0.0313 0.0287 0.05 units box",
+              "set atom 1 diameter " + num(d) + " density " + num(rho_s), "neighbor 0.001 bin",
+              "comm_modify vel yes cutoff 0.012", "timestep " + num(dt), "fix move all nve/sphere",
+              "fix fall all gravity " + num(g_sub) + " vector 0 0 -1",
+              "fix lb all lbe_d3q19 dx " + num(dx) + " rho " + num(rho_f) + " nu " + num(nu) +
+                  " nevery " + std::to_string(nevery) + " force 0 0 " + num(balance) +
+                  " couple drag pressure no drag_viscosity " + num(mu)});
+    command("run 20000 post no");    // 0.4 s: 9 relaxation times
+    double w_sum = 0.0;
+    const int samples = 10;
+    for (int k = 0; k < samples; k++) {
+      command("run 500 post no");
+      const double v_grain = sphere_momentum()[2] / m;
+      w_sum += vector(3) / vector(0) - v_grain;    // grain relative to the fluid's mean
+    }
+    const double w = w_sum / samples;
+    if (me == 0)
+      std::printf("[ info ] settling grain in water, nevery %d: w %.6g m/s, drag law %.6g m/s "
+                  "(Re %.1f, Stokes %.4g m/s)\n",
+                  nevery, w, w_terminal, rho_f * d * w_terminal / mu, stokes);
+    EXPECT_NEAR(w / w_terminal, 1.0, 0.02) << "nevery " << nevery;
+    EXPECT_LT(w / w_terminal, 1.0 + 1e-3) << "the swarm factor only slows the grain";
+    command("clear");
+  }
 }
 
 // Darcy flow through a fixed bed (low Reynolds number): automata on a simple cubic lattice of
