@@ -4,7 +4,4 @@
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 . "$here/../common/python.sh"
-python=$(mca_python)
-lmp=${1:-$here/../../build/lmp_mca}
-"$lmp" -in "$here/in.channel" "${@:2}"
-"$python" "$here/plot.py" ${MCA_PLOT_ARGS:-}
+mca_run_and_plot "$here" in.channel "$@"
