@@ -136,8 +136,8 @@ for n, path in enumerate(files):
         # the layer's base (the filter's top) to the free fluid a diameter above it, against
         # the seepage load on the layer at that time, while the base still bears
         excess = p - g["rho_f"] * a * z
-        if lift[at] < 0.02 and before and sigma_base[at] > (0.1 * W if bonded[1] == 0 else -np.inf) \
-                and a > 0:
+        bearing = bonded[1] > 0 or sigma_base[at] > 0.1 * W    # the sand's base still bears
+        if lift[at] < 0.02 and before and bearing and a > 0:
             drop = np.interp(g["layer"][0], z, excess) - np.interp(g["layer"][1] + g["d"], z,
                                                                    excess)
             # the flux relative to the skeleton (which moves at the layer's velocity)
