@@ -112,8 +112,11 @@ for n, path in enumerate(files):
         b = mu / k_ergun
         a = 1.75 * g["rho_f"] * (1.0 - eps) / (eps**3 * d_inertial)
         return 2.0 * gradient / (b + math.sqrt(b * b + 4.0 * a * gradient))
-    profiles = []
+
+    cs2 = (g["dx"] / dt_f) ** 2 / 3.0                  # p = c_s^2 rho
     distinct = np.concatenate(([True], np.diff(t) > 0))   # the last print may repeat a step
+    v_layer = np.gradient(lift[distinct] * g["d"], t[distinct])   # the skeleton's velocity
+    profiles = []
     seepage_drops = []
     for vtk in sorted(glob.glob(stem + ".*.pvti"), key=lambda f: int(f.split(".")[-2])):
         step = int(vtk.split(".")[-2])
@@ -126,22 +129,20 @@ for n, path in enumerate(files):
         shape, origin, spacing, density, velocity, _ = read_pvti(vtk)
         q = velocity[..., 2].mean()
         a = np.interp(tv, t, drive)
-        # before failure: bonds intact, or without bonds the base still bearing
-        before = bonded[at] > 0.999 * bonded[1] if bonded[1] > 0 else sigma_base[at] > 0
-        cs2 = (g["dx"] / dt_f) ** 2 / 3.0
         z = origin[2] + (np.arange(shape[2]) + 0.5) * spacing[2]
         p = cs2 * density.mean(axis=(0, 1))
         profiles.append((tv, z, p - np.interp(g["layer"][1], z, p)))
         # the seepage's drop of excess pore pressure (over the drive's hydrostatic line) from
         # the layer's base (the filter's top) to the free fluid a diameter above it, against
-        # the seepage load on the layer at that time, while the base still bears
+        # the seepage load on the layer at that time, before failure (bonds intact; without
+        # bonds, the base still bearing)
         excess = p - g["rho_f"] * a * z
-        bearing = bonded[1] > 0 or sigma_base[at] > 0.1 * W    # the sand's base still bears
-        if lift[at] < 0.02 and before and bearing and a > 0:
+        bearing = bonded[at] > 0.999 * bonded[1] if bonded[1] > 0 else sigma_base[at] > 0.1 * W
+        if lift[at] < 0.02 and bearing and a > 0:
             drop = np.interp(g["layer"][0], z, excess) - np.interp(g["layer"][1] + g["d"], z,
                                                                    excess)
             # the flux relative to the skeleton (which moves at the layer's velocity)
-            v_s = np.interp(tv, t[distinct], np.gradient(lift[distinct] * g["d"], t[distinct]))
+            v_s = np.interp(tv, t[distinct], v_layer)
             seepage_drops.append((tv, drop, np.interp(tv, t, load), q - eps * v_s))
     if seepage_drops:
         # Darcy: the flux through the skeleton against Ergun's under the layer's own measured
