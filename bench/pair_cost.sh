@@ -1,11 +1,13 @@
 #!/usr/bin/env bash
 # Time per atom-step of pair_style mca vs gran/hooke/history (same binary, same atoms), on 1 and
 # 2 MPI ranks; prints a table for the README (machine: from /proc/cpuinfo).
-#   bench/pair_cost.sh [cells=20 -> 32000 automata] [steps=200]
+#   bench/pair_cost.sh [cells=20 -> 32000 automata] [steps=200] [rounds=3]
+# then pair mca on 1 rank at maxbond 16, 32 and 64 (atom_style mca's row length), alternating,
+# fastest of `rounds`: the cost must not depend on how long the rows are allocated
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 lmp="${LMP:-$root/build/lmp_mca}"
-n=${1:-20}; steps=${2:-200}
+n=${1:-20}; steps=${2:-200}; rounds=${3:-3}
 mpi=(mpiexec --oversubscribe); [ "$(id -u)" = 0 ] && mpi+=(--allow-run-as-root)
 work=$(mktemp -d); trap 'rm -rf "$work"' EXIT
 cd "$work"
@@ -30,4 +32,16 @@ done
 awk -v a="${t[1,mca]}" -v b="${t[1,gran]}" 'BEGIN{printf "ratio mca/gran on 1 rank: %.2f\n", a/b}'
 awk -v a="${t[2,mca]}" -v b="${t[2,gran]}" 'BEGIN{printf "ratio mca/gran on 2 ranks: %.2f\n", a/b}'
 awk -v a="${t[1,mca]}" -v b="${t[2,mca]}" 'BEGIN{printf "parallel efficiency of mca on 2 ranks: %.0f %%\n", 100*a/(2*b)}'
+declare -A best
+for ((r = 0; r < rounds; r++)); do
+  for mb in 16 32 64; do
+    out=$("$lmp" -in "$root/bench/in.pair_cost" -var n "$n" -var steps "$steps" -var style mca \
+          -var maxbond $mb -log none)
+    total=$(grep "^Loop time" <<<"$out" | tail -n 1 | awk '{print $4}')
+    best[$mb]=$(awk -v a="${best[$mb]:-1e30}" -v b="$total" 'BEGIN{print (b < a) ? b : a}')
+  done
+done
+awk -v a="${best[16]}" -v b="${best[32]}" -v c="${best[64]}" 'BEGIN{
+  printf "mca on 1 rank, maxbond 16 / 32 / 64: %.3f / %.3f / %.3f s (fastest of %d); 64 vs 16: %+.1f %%\n",
+         a, b, c, '"$rounds"', 100 * (c / a - 1)}'
 . "$root/bench/machine.sh"; print_machine "$(dirname "${LMP:-$root/build/lmp_mca}")"

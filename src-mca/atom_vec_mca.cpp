@@ -25,10 +25,15 @@
 #include "utils.h"
 
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <string>
 #include <unordered_map>
 #include <vector>
+
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
 
 using namespace LAMMPS_NS;
 
@@ -157,6 +162,43 @@ void AtomVecMCA::init()
 void AtomVecMCA::grow_pointers()
 {
   AtomVecSphere::grow_pointers();    // our arrays are registered by address: nothing to copy
+  if (entry_words && entry_words[0])
+    advise_huge_pages(entry_words[0], sizeof(double) * size_t(atom->nmax) * word_capacity);
+}
+
+/* ----------------------------------------------------------------------
+   The rows are maxbond entries long (4 kB at the default 32) while an automaton uses ~12: with
+   4 kB pages every automaton's list sits on pages of its own, and the pair loop, which looks
+   up each pair in the list of its automaton, needs a TLB entry per automaton.  Transparent
+   huge pages (2 MB, Linux: on request where the system's setting is "madvise", Debian's
+   default) hold 250-1000 rows each: pair mca 5-10 % faster at maxbond 16 and 64 on 32,000
+   automata (AMD EPYC VM).  Advice only: ignored where not supported.
+------------------------------------------------------------------------- */
+
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+#ifdef MADV_COLLAPSE
+static constexpr int MADV_COLLAPSE_REQUEST = MADV_COLLAPSE;
+#else
+static constexpr int MADV_COLLAPSE_REQUEST = 25;    // Linux's value (asm-generic/mman-common.h)
+#endif
+#endif
+
+void AtomVecMCA::advise_huge_pages(void *data, size_t bytes)
+{
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+  constexpr uintptr_t huge = uintptr_t(2) << 20;
+  const uintptr_t begin = (reinterpret_cast<uintptr_t>(data) + huge - 1) & ~(huge - 1);
+  const uintptr_t end = (reinterpret_cast<uintptr_t>(data) + bytes) & ~(huge - 1);
+  if (end <= begin) return;
+  void *region = reinterpret_cast<void *>(begin);
+  madvise(region, end - begin, MADV_HUGEPAGE);
+  // the rows already written (LAMMPS copies them into the grown array) stay on 4 kB pages
+  // unless collapsed now (Linux >= 6.1; an older kernel refuses the request: harmless)
+  madvise(region, end - begin, MADV_COLLAPSE_REQUEST);
+#else
+  (void)data;
+  (void)bytes;
+#endif
 }
 
 /* ---------------------------------------------------------------------- */

@@ -76,6 +76,7 @@ class AtomVecMCA : public AtomVecSphere {
     nword[i] = WORDS * n;
   }
   static int answer_renames(int, char *, int &, int *&, char *&, void *);
+  static void advise_huge_pages(void *data, size_t bytes);
   void register_peratom();
   void unregister_peratom();
 };
