@@ -58,11 +58,13 @@ TEST_F(LbeFluidisedBed, DenseBedUnderUpwardFlowStaysStableFor1e5Steps)
     for (double tau : {0.6, 1.0}) {
       const double q_expected = eps * (1.0 - eps) * 3.0 * g_s / beta(tau);
       const double nu = (tau - 0.5) / (3.0 * nevery);
+      // ghost cutoff: the drag's minimum, dx + skin / 2 (in so small a box the ghosts
+      // outnumber the automata and cost most of the coupling's time)
       commands({"units lj", "atom_style sphere", "atom_modify map array", "boundary p p p",
                 "lattice sc 8.0", "region box block 0 4 0 4 0 4 units box", "create_box 1 box",
                 "create_atoms 1 box", "displace_atoms all random 0.01 0.01 0.01 9132 units box",
                 "set type 1 diameter " + num(d), "set type 1 density 3.0", "pair_style soft 0.5",
-                "pair_coeff * * 4e-4", "neighbor 0.1 bin", "comm_modify vel yes cutoff 1.5",
+                "pair_coeff * * 4e-4", "neighbor 0.1 bin", "comm_modify vel yes cutoff 1.06",
                 "timestep 1.0", "fix move all nve/sphere",
                 "fix fall all gravity " + num(g_s) + " vector 0 0 -1"});
       ASSERT_EQ(lmp->atom->natoms, 512);

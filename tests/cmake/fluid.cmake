@@ -11,7 +11,7 @@ mca_add_gtest(test_lbe_drag test_lbe_drag.cpp)
 set_tests_properties(test_lbe_drag.np1 PROPERTIES FIXTURES_SETUP lbe_drag)
 set_tests_properties(test_lbe_drag.np2 test_lbe_drag.np4 PROPERTIES FIXTURES_REQUIRED lbe_drag)
 # a fluidised dense bed for 1e5 MD steps in each of four cases: the full tier (on the 2-core VM
-# 63 s on 1 rank, 87 s on 2, 267 s on 4 oversubscribed)
+# 50 s on 1 rank, 70 s on 2, 225 s on 4 oversubscribed)
 mca_add_gtest(test_lbe_fluidised_bed test_lbe_fluidised_bed.cpp)
 foreach(np 1 2 4)
   set_tests_properties(test_lbe_fluidised_bed.np${np} PROPERTIES LABELS "mpi;np${np};full"
