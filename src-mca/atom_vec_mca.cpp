@@ -148,6 +148,7 @@ void AtomVecMCA::process_args(int narg, char **arg)
 void AtomVecMCA::init()
 {
   AtomVecSphere::init();
+  advise_huge_pages(true);    // once per run: the rows copied by the grows since the last one
   if (MCACompat::first_fix_by_style(lmp, "^mca/bonds$")) return;
   if (comm->me == 0)
     error->warning(FLERR,
@@ -162,8 +163,7 @@ void AtomVecMCA::init()
 void AtomVecMCA::grow_pointers()
 {
   AtomVecSphere::grow_pointers();    // our arrays are registered by address: nothing to copy
-  if (entry_words && entry_words[0])
-    advise_huge_pages(entry_words[0], sizeof(double) * size_t(atom->nmax) * word_capacity);
+  advise_huge_pages(false);
 }
 
 /* ----------------------------------------------------------------------
@@ -172,7 +172,10 @@ void AtomVecMCA::grow_pointers()
    up each pair in the list of its automaton, needs a TLB entry per automaton.  Transparent
    huge pages (2 MB, Linux: on request where the system's setting is "madvise", Debian's
    default) hold 250-1000 rows each: pair mca 5-10 % faster at maxbond 16 and 64 on 32,000
-   automata (AMD EPYC VM).  Advice only: ignored where not supported.
+   automata (AMD EPYC VM).  Each grow asks for them (pages touched from then on); LAMMPS copies
+   the rows into a grown array before that, so once per run (collapse) the rows already
+   written are moved onto huge pages too (Linux >= 6.1).  Advice only: where not supported
+   the kernel refuses it, harmlessly.
 ------------------------------------------------------------------------- */
 
 #if defined(__linux__) && defined(MADV_HUGEPAGE)
@@ -183,21 +186,19 @@ static constexpr int MADV_COLLAPSE_REQUEST = 25;    // Linux's value (asm-generi
 #endif
 #endif
 
-void AtomVecMCA::advise_huge_pages(void *data, size_t bytes)
+void AtomVecMCA::advise_huge_pages(bool collapse)
 {
 #if defined(__linux__) && defined(MADV_HUGEPAGE)
+  if (!entry_words || !entry_words[0]) return;
   constexpr uintptr_t huge = uintptr_t(2) << 20;
-  const uintptr_t begin = (reinterpret_cast<uintptr_t>(data) + huge - 1) & ~(huge - 1);
-  const uintptr_t end = (reinterpret_cast<uintptr_t>(data) + bytes) & ~(huge - 1);
+  const uintptr_t data = reinterpret_cast<uintptr_t>(entry_words[0]);
+  const uintptr_t begin = (data + huge - 1) & ~(huge - 1);
+  const uintptr_t end = (data + sizeof(double) * size_t(atom->nmax) * word_capacity) & ~(huge - 1);
   if (end <= begin) return;
   void *region = reinterpret_cast<void *>(begin);
-  madvise(region, end - begin, MADV_HUGEPAGE);
-  // the rows already written (LAMMPS copies them into the grown array) stay on 4 kB pages
-  // unless collapsed now (Linux >= 6.1; an older kernel refuses the request: harmless)
-  madvise(region, end - begin, MADV_COLLAPSE_REQUEST);
+  madvise(region, end - begin, collapse ? MADV_COLLAPSE_REQUEST : MADV_HUGEPAGE);
 #else
-  (void)data;
-  (void)bytes;
+  (void)collapse;
 #endif
 }
 

@@ -76,7 +76,8 @@ class AtomVecMCA : public AtomVecSphere {
     nword[i] = WORDS * n;
   }
   static int answer_renames(int, char *, int &, int *&, char *&, void *);
-  static void advise_huge_pages(void *data, size_t bytes);
+  // the entry rows on transparent huge pages: asked for (grow), or collapsed into them (run)
+  void advise_huge_pages(bool collapse);
   void register_peratom();
   void unregister_peratom();
 };
