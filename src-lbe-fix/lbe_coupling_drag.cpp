@@ -248,7 +248,9 @@ void LbeCouplingDrag::interpolate()
   const double speed = fix.units.speed();
   const auto &u_node = fix.node_velocity();
   const auto &rho_node = fix.node_density();
-  interp.assign(size_t(INTERP_WIDTH) * atom->nmax, 0.0);
+  // per local and ghost atom (nall, not the arrays' capacity nmax: only these are read until
+  // the fluid step's forces)
+  interp.assign(size_t(INTERP_WIDTH) * stencils.size(), 0.0);
   for (size_t i = 0; i < stencils.size(); i++) {
     const Stencil &st = stencils[i];
     if (!st.touches) continue;
@@ -277,9 +279,10 @@ void LbeCouplingDrag::drag_coefficients(bool first)
   const double pressure_scale = fix.units.pressure_gradient_from_lattice(D3Q19::CS2);
   const double dt_f = fix.units.dt;
   double **v = atom->v, **f = atom->f;
-  cv.assign(atom->nmax, 0.0);
-  fp.assign(3 * size_t(atom->nmax), 0.0);
-  dv.assign(3 * size_t(atom->nmax), 0.0);
+  const size_t nall = stencils.size();    // local + ghost, as interp
+  cv.assign(nall, 0.0);
+  fp.assign(3 * nall, 0.0);
+  dv.assign(3 * nall, 0.0);
   for (int i = 0; i < atom->nlocal; i++) {
     if (!(atom->mask[i] & fix.groupbit)) continue;
     const double *at = &interp[size_t(INTERP_WIDTH) * i];
