@@ -44,8 +44,10 @@ class LbeFluidisedBed : public LbeCouplingTest {};
 TEST_F(LbeFluidisedBed, DenseBedUnderUpwardFlowStaysStableFor1e5Steps)
 {
   MCA_PHYSICS_ONLY("1e5 MD steps of test_lbe_drag's dense-bed code path");
-  const double q0 = 1e-4, d = 0.48, volume = 64.0, v_s = 512 * PI / 6.0 * d * d * d;
-  const double m_s = 3.0 * v_s, eps = 1.0 - v_s / volume;
+  const int n_automata = 512, block_steps = 5000, blocks = 20;
+  const double q0 = 1e-4, d = 0.48, rho_s = 3.0, volume = 64.0;
+  const double v_s = n_automata * PI / 6.0 * d * d * d, m_s = rho_s * v_s;
+  const double eps = 1.0 - v_s / volume;
   for (int nevery : {50, 1}) {
     // Gidaspow (Ergun's viscous term): drag per bed volume beta w, w the relative velocity,
     // beta = 150 (1 - eps)^2 mu / (eps d^2); per MD step nu = (tau - 1/2) / (3 nevery)
@@ -54,20 +56,20 @@ TEST_F(LbeFluidisedBed, DenseBedUnderUpwardFlowStaysStableFor1e5Steps)
     };
     // the weight per bed volume (1 - eps) rho_s g_s that needs a relative superficial flux q0
     // at tau = 0.6, beta q0 / eps: the same forces at every tau
-    const double g_s = beta(0.6) * q0 / eps / ((1.0 - eps) * 3.0);
+    const double g_s = beta(0.6) * q0 / eps / ((1.0 - eps) * rho_s);
     for (double tau : {0.6, 1.0}) {
-      const double q_expected = eps * (1.0 - eps) * 3.0 * g_s / beta(tau);
+      const double q_expected = eps * (1.0 - eps) * rho_s * g_s / beta(tau);
       const double nu = (tau - 0.5) / (3.0 * nevery);
       // ghost cutoff: the drag's minimum, dx + skin / 2 (in so small a box the ghosts
       // outnumber the automata and cost most of the coupling's time)
       commands({"units lj", "atom_style sphere", "atom_modify map array", "boundary p p p",
                 "lattice sc 8.0", "region box block 0 4 0 4 0 4 units box", "create_box 1 box",
                 "create_atoms 1 box", "displace_atoms all random 0.01 0.01 0.01 9132 units box",
-                "set type 1 diameter " + num(d), "set type 1 density 3.0", "pair_style soft 0.5",
-                "pair_coeff * * 4e-4", "neighbor 0.1 bin", "comm_modify vel yes cutoff 1.06",
-                "timestep 1.0", "fix move all nve/sphere",
+                "set type 1 diameter " + num(d), "set type 1 density " + num(rho_s),
+                "pair_style soft 0.5", "pair_coeff * * 4e-4", "neighbor 0.1 bin",
+                "comm_modify vel yes cutoff 1.06", "timestep 1.0", "fix move all nve/sphere",
                 "fix fall all gravity " + num(g_s) + " vector 0 0 -1"});
-      ASSERT_EQ(lmp->atom->natoms, 512);
+      ASSERT_EQ(lmp->atom->natoms, n_automata);
       command("fix lb all lbe_d3q19 dx 1.0 rho 1.0 nu " + num(nu) + " nevery " +
               std::to_string(nevery) + " force 0 0 " + num(m_s * g_s / (volume - v_s)) +
               " mach_max 0.2 couple drag pressure no");
@@ -80,11 +82,10 @@ TEST_F(LbeFluidisedBed, DenseBedUnderUpwardFlowStaysStableFor1e5Steps)
       };
       // 20 blocks of 5000 steps: the first two the start's transient, blocks 2-9 the first
       // half's reference, blocks 10-19 the second half
-      const int blocks = 20;
       double mach_first = 0.0, mach_second = 0.0, q_mean = 0.0, p_half = 0.0;
       for (int block = 0; block < blocks; block++) {
         if (block == blocks / 2) p_half = momentum();
-        command("run 5000 post no");
+        command("run " + std::to_string(block_steps) + " post no");
         if (block < blocks / 2) {
           if (block >= 2) mach_first = std::max(mach_first, vector(5));
         } else {
@@ -92,7 +93,7 @@ TEST_F(LbeFluidisedBed, DenseBedUnderUpwardFlowStaysStableFor1e5Steps)
           q_mean += flux() / (blocks / 2);
         }
       }
-      const double drift = (momentum() - p_half) / (m_s * g_s * 5e4);
+      const double drift = (momentum() - p_half) / (m_s * g_s * (blocks / 2) * block_steps);
       if (me == 0)
         std::printf("[ info ] fluidised bed, tau %.1f nevery %d: flux through the bed %.4g x the "
                     "drag law's, momentum drift %.3g of the weight's impulse, largest Mach %.3e in "
