@@ -2,10 +2,13 @@
    lammps-mca benchmark: MLUPS of fix lbe_d3q19 on a periodic N^3 box, next to a
    STREAM-like triad bandwidth measured in the same run on the same ranks.
    Cost model of the fused stream-collide step of the fluid alone, per node update, in doubles:
-   19 population reads, 19 population writes, density and u* written (4); the writes are
-   streaming stores (no write-allocate read): 42 doubles = 336 bytes.  The triad is measured
-   the same way (streaming stores: 2 reads + 1 write = 24 bytes per element).  Without
-   streaming stores (not x86-64) each write also reads its line: 65 doubles = 520 bytes.
+   19 population reads, 19 population writes, density and u* written (4).  The populations
+   stream in place in one array (AA pattern): each step writes back the 19 values it read, into
+   lines in cache (no write-allocate read); density and u* are streaming stores: 42 doubles =
+   336 bytes.  The triad is measured with streaming stores too (2 reads + 1 write = 24 bytes
+   per element).  Without streaming stores (not x86-64) the 4 field writes also read their
+   lines: 46 doubles = 368 bytes.  The lattice memory per node is the fix's (memory_usage:
+   one population array with its halo, the fields, the buffers) over the nodes.
    The fluid step is timed three times and the fastest counts, as the best of ten for the
    triad: on a shared machine the least disturbed run is the one that measures the code.  With
    P > 1 ranks rank 0 also times the box alone, alternating with the P-rank runs (a machine's
@@ -13,8 +16,10 @@
    Usage: mpirun -np P lbe_bench [N=128] [steps=20] [processor grid, default "* * *"]
 ------------------------------------------------------------------------- */
 
+#include "fix.h"
 #include "input.h"
 #include "lammps.h"
+#include "modify.h"
 #include "lbe_d3q19_lattice.h"
 #include "mca_styles.h"
 
@@ -94,15 +99,25 @@ static double time_run(LAMMPS *lmp, MPI_Comm comm, int steps)
   return MPI_Wtime() - t0;
 }
 
-static void report(const char *what, int N, int steps, double seconds, int ranks, double bandwidth)
+// lattice memory of the fix lb on all ranks of comm, bytes per node of the N^3 lattice
+static double memory_per_node(LAMMPS *lmp, MPI_Comm comm, int N)
+{
+  const double mine = lmp->modify->fix[lmp->modify->find_fix("lb")]->memory_usage();
+  double all = 0.0;
+  MPI_Allreduce(&mine, &all, 1, MPI_DOUBLE, MPI_SUM, comm);
+  return all / (double(N) * N * N);
+}
+
+static void report(const char *what, int N, int steps, double seconds, int ranks, double bandwidth,
+                   double bytes_per_node)
 {
   const bool streaming = LAMMPS_NS::D3Q19::STREAMING_STORES;
   const double mlups = double(N) * N * N * steps / seconds / 1e6;
-  const double bytes = streaming ? 336.0 : 520.0, roofline = bandwidth / bytes / 1e6;
+  const double bytes = streaming ? 336.0 : 368.0, roofline = bandwidth / bytes / 1e6;
   printf("%s: %.2f MLUPS (%.2f per rank); triad (%s) %.2f GB/s; %g B per node update -> roofline "
-         "%.1f MLUPS; fraction %.0f %%\n",
+         "%.1f MLUPS; fraction %.0f %%; lattice memory %.0f B per node\n",
          what, mlups, mlups / ranks, streaming ? "streaming stores" : "with write-allocate",
-         bandwidth / 1e9, bytes, roofline, 100.0 * mlups / roofline);
+         bandwidth / 1e9, bytes, roofline, 100.0 * mlups / roofline, bytes_per_node);
 }
 
 int main(int argc, char **argv)
@@ -131,6 +146,8 @@ int main(int argc, char **argv)
     }
     best_all = std::min(best_all, time_run(all, MPI_COMM_WORLD, steps));
   }
+  const double memory_all = memory_per_node(all, MPI_COMM_WORLD, N);
+  const double memory_alone = alone ? memory_per_node(alone, solo, N) : 0.0;
   delete alone;
   delete all;
 
@@ -150,9 +167,9 @@ int main(int argc, char **argv)
   if (me == 0) {
     printf("lbe_d3q19 %d^3 periodic, %d steps, processors %s, best of 3 timed runs%s\n", N, steps,
            grid.c_str(), compare ? " (1 rank and all ranks alternately)" : "");
-    if (compare) report("1 rank ", N, steps, best_alone, 1, bandwidth_alone);
+    if (compare) report("1 rank ", N, steps, best_alone, 1, bandwidth_alone, memory_alone);
     const std::string what = std::to_string(nprocs) + (nprocs > 1 ? " ranks" : " rank ");
-    report(what.c_str(), N, steps, best_all, nprocs, bandwidth_all);
+    report(what.c_str(), N, steps, best_all, nprocs, bandwidth_all, memory_all);
     if (compare)
       printf("parallel efficiency on %d ranks: %.0f %% (MLUPS / (%d x MLUPS of 1 rank))\n", nprocs,
              100.0 * best_alone / (nprocs * best_all), nprocs);

@@ -2,8 +2,9 @@
    lammps-mca: D3Q19 lattice Boltzmann pore fluid (fix lbe_d3q19)
 
    Split scheme per fluid step (doc/lbe_theory.rst):
-     halo exchange (x, then y with x halos, then z: edges arrive),
-     pull streaming with halfway bounce-back at wall faces, then at every node
+     streaming in place in one population array (AA pattern: pull-push steps, with a halo
+     exchange before and after, alternate with in-place steps), halfway bounce-back at wall
+     faces, then at every node
      BGK (or TRT) collision towards N^eq(rho, u), u from the streamed populations, and
      exact-difference forcing dN = N^eq(rho, u + F/rho) - N^eq(rho, u) (Kupershtokh 2004);
      the reported velocity is the half-step u* = (sum c N + F/2) / rho.
@@ -361,13 +362,14 @@ void FixLbeD3Q19::setup_lattice()
     sublo_seen[d] = domain->sublo[d];
     subhi_seen[d] = domain->subhi[d];
   }
-  // rows start on a cache line (the halo node i = -1 ends the line before), whole lines
+  // rows start on a cache line, whole lines; the halo node i = -1 of a row is the last slot of
+  // the row before, i = nx follows the row
   stride[0] = 1;
-  stride[1] = D3Q19::LINE * (1 + (n[0] + D3Q19::LINE) / D3Q19::LINE);
+  stride[1] = D3Q19::LINE * ((n[0] + 2 + D3Q19::LINE - 1) / D3Q19::LINE);
   stride[2] = stride[1] * (n[1] + 2);
-  ncell = stride[2] * (n[2] + 2);
+  ncell = D3Q19::LINE + stride[2] * (n[2] + 2);
   f.assign(size_t(Q) * ncell, 0.0);
-  fnew.assign(size_t(Q) * ncell, 0.0);
+  streamed = 0;
   const size_t nodes = size_t(n[0]) * n[1] * n[2];
   rho_node.assign(nodes, 1.0);
   u_node.assign(3 * nodes, 0.0);
@@ -389,12 +391,14 @@ void FixLbeD3Q19::initialize(const std::function<void(const double *, double &, 
         const double rho_lat = rho / rho0;
         double u_lat[3];
         for (int d = 0; d < 3; d++) u_lat[d] = u[d] * to_lattice;
+        // as the post-collision populations of a fluid step (streamed = 0)
         const int c = cell(i, j, k);
         for (int q = 0; q < Q; q++)
-          f[size_t(q) * ncell + c] = D3Q19::equilibrium(q, rho_lat, u_lat);
+          f[size_t(D3Q19::opposite(q)) * ncell + c] = D3Q19::equilibrium(q, rho_lat, u_lat);
         rho_node[node] = rho_lat;
         for (int d = 0; d < 3; d++) u_node[d * rho_node.size() + node] = u_lat[d];
       }
+  streamed = 0;
 }
 
 // centre of owned node `node` (physical coordinates)
@@ -527,9 +531,15 @@ void FixLbeD3Q19::step()
   evaluate_body_force();
   if (coupling) coupling->map(fluid_steps == fluid_steps_at_setup);
   const double t1 = MPI_Wtime();
-  exchange_halo();
+  // a pull-push step reads its neighbours' populations and writes into them: the halo is
+  // filled before and sent back to its owners after; an in-place step touches its nodes only
+  const bool pull_push = !streamed;
+  if (pull_push) exchange_halo(false);
   stream_collide();    // also sums the global vector, and the hydrodynamic forces
-  std::swap(f, fnew);
+  if (pull_push) {
+    exchange_halo(true);
+    store_wall_pushes();
+  }
   const double t2 = MPI_Wtime();
   if (coupling) {
     coupling->forces();
@@ -612,15 +622,20 @@ void FixLbeD3Q19::post_run()
 }
 
 /* ----------------------------------------------------------------------
-   fill the one-node halo from the neighbouring ranks (or this rank, if periodic and alone in a
-   dimension): x planes first, then y planes including the x halo, then z planes including
-   both, so that edge and corner populations arrive
+   the one-node halo.  Forward (before a pull-push step): the halo receives the populations
+   its nodes send into this rank's nodes, from the neighbouring ranks (or this rank, if
+   periodic and alone in a dimension): x planes first, then y planes including the x halo,
+   then z planes including both, so that edge populations arrive.  Reverse (after it): the
+   populations this rank's nodes pushed into the halo go to the nodes they belong to, z planes
+   first (including the x and y halos), then y (including the x halo), then x.  Either way 5 of
+   the 19 populations cross each face.
 ------------------------------------------------------------------------- */
 
-void FixLbeD3Q19::exchange_halo()
+void FixLbeD3Q19::exchange_halo(bool reverse)
 {
   std::vector<double> &send = halo_send, &recv = halo_recv;    // kept: no page faults per step
-  for (int d = 0; d < 3; d++) {
+  for (int pass = 0; pass < 3; pass++) {
+    const int d = reverse ? 2 - pass : pass;
     int range_lo[3], range_hi[3];    // ranges of the other two dimensions, halos included below d
     for (int e = 0; e < 3; e++) {
       range_lo[e] = (e < d) ? -1 : 0;
@@ -629,20 +644,23 @@ void FixLbeD3Q19::exchange_halo()
     const bool at_lo = comm->myloc[d] == 0, at_hi = comm->myloc[d] == comm->procgrid[d] - 1;
     const bool periodic = domain->periodicity[d];
     for (int dir = 0; dir < 2; dir++) {
-      // dir 0: send my last plane up, receive into my lower halo; dir 1: the opposite
-      const int send_plane = dir == 0 ? n[d] - 1 : 0, recv_plane = dir == 0 ? -1 : n[d];
-      const int to = (dir == 0 ? (at_hi && !periodic) : (at_lo && !periodic))
+      // dir 0: a plane goes up to the neighbour above, dir 1: down.  Forward: the last plane
+      // into the receiver's lower halo (dir 0), populations stored in the slots of c_d = -1
+      // (the opposite slot of those heading up); reverse: the upper halo plane, populations
+      // pushed up (c_d = +1), into the receiver's first plane
+      const int up = dir == 0 ? 1 : -1;
+      const int send_plane = reverse ? (up > 0 ? n[d] : -1) : (up > 0 ? n[d] - 1 : 0);
+      const int recv_plane = reverse ? (up > 0 ? 0 : n[d] - 1) : (up > 0 ? -1 : n[d]);
+      const int slot_c = reverse ? up : -up;
+      const int to = (up > 0 ? (at_hi && !periodic) : (at_lo && !periodic))
                          ? MPI_PROC_NULL
-                         : comm->procneigh[d][dir == 0 ? 1 : 0];
-      const int from = (dir == 0 ? (at_lo && !periodic) : (at_hi && !periodic))
+                         : comm->procneigh[d][up > 0 ? 1 : 0];
+      const int from = (up > 0 ? (at_lo && !periodic) : (at_hi && !periodic))
                            ? MPI_PROC_NULL
-                           : comm->procneigh[d][dir == 0 ? 0 : 1];
-      // only the populations heading into the receiver's halo side are read from it by the
-      // pull step: those with c_d = +1 (sent up) or -1 (sent down), 5 of the 19
-      const int heading = dir == 0 ? 1 : -1;
+                           : comm->procneigh[d][up > 0 ? 0 : 1];
       int crossing[Q], ncrossing = 0;
       for (int q = 0; q < Q; q++)
-        if (D3Q19::c[q][d] == heading) crossing[ncrossing++] = q;
+        if (D3Q19::c[q][d] == slot_c) crossing[ncrossing++] = q;
       auto for_plane = [&](int plane, auto &&visit) {
         int idx[3];
         const int e1 = d == 0 ? 1 : 0, e2 = d == 2 ? 1 : 2;    // inner: the smaller stride
@@ -655,7 +673,7 @@ void FixLbeD3Q19::exchange_halo()
         }
       };
       if (periodic && comm->procgrid[d] == 1) {
-        // this rank is its own neighbour: copy the plane into the halo directly
+        // this rank is its own neighbour: copy the plane directly
         const long shift = long(recv_plane - send_plane) * stride[d];
         for_plane(send_plane, [&](double &value) { (&value)[shift] = value; });
         continue;
@@ -673,8 +691,17 @@ void FixLbeD3Q19::exchange_halo()
 }
 
 /* ----------------------------------------------------------------------
-   pull streaming, halfway bounce-back at wall faces (moving walls: Ladd's momentum term
-   2 w_q rho0 c_q.u_w / c_s^2), collision with EDM forcing; fnew receives the result
+   One fluid step, streaming in place in the single population array (AA pattern, Bailey et al.
+   2009), alternating two kinds of step that each read and write the same 19 values per node:
+   - pull-push (streamed = 0 before): node x pulls N_q from slot qbar of x - c_q (the neighbours'
+     post-collision populations), collides and pushes N*_q into slot q of x + c_q;
+   - in place (streamed = 1 before): node x reads N_q from its slot q, collides and stores N*_q
+     in its slot qbar.
+   Both are the pull step of two arrays (stream, then collide) value for value.  Halfway
+   bounce-back at wall faces (moving walls: Ladd's momentum term 2 w_q rho0 c_q.u_w / c_s^2):
+   a population pushed into a wall is stored in its node's opposite slot, where both kinds of
+   step read the reflected population, and the term is added there.  Collision with EDM
+   forcing; the couplings see the row's pulled and post-collision populations.
 ------------------------------------------------------------------------- */
 
 void FixLbeD3Q19::stream_collide()
@@ -686,71 +713,121 @@ void FixLbeD3Q19::stream_collide()
   const double force_to_lattice = units.force_density_to_lattice();
   const int nx = n[0];
   const size_t nodes = rho_node.size();
-  // the row is computed in a buffer that stays in cache: pulled populations of wall rows
-  // (Q nx), post-collision populations (Q nx), rho and u* (4 nx); then streamed to fnew,
-  // rho_node and u_node
-  row_buffer.resize(size_t(2 * Q + 4) * nx + D3Q19::LINE);    // + the last line of stream_row
+  // the collision writes each post-collision population over the pre-collision one it
+  // replaces (the same place in f: lines just read, in cache), or, for a coupling that reads
+  // the pre-collision populations after it, into a row buffer copied to f after the coupling.
+  // Buffers that stay in cache: read populations of wall rows (Q nx), the post-collision
+  // populations if buffered (Q nx), rho and u* (4 nx), streamed to rho_node and u_node
+  const bool buffered = coupling && coupling->reads_pre_collision();
+  row_buffer.resize(size_t(2 * Q + 4) * nx);
   double *buffer = row_buffer.data();
   double *out_buffer = buffer + size_t(Q) * nx, *field_buffer = out_buffer + size_t(Q) * nx;
   double partial[5] = {0.0, 0.0, 0.0, 0.0, 0.0}, umax2 = 0.0;
 
   D3Q19::Row row;
   row.nx = nx;
-  for (int q = 0; q < Q; q++) row.fout[q] = out_buffer + size_t(q) * nx;
   for (int d = 0; d < 3; d++) row.ustar[d] = field_buffer + size_t(d + 1) * nx;
   row.rho = field_buffer;
   for (int k = 0; k < n[2]; k++)
     for (int j = 0; j < n[1]; j++) {
-      const int c0 = cell(0, j, k);
       const size_t node0 = node_index(0, j, k);
-      pull_row(row, j, k, buffer);
+      gather_row(row, j, k, buffer);
+      for (int q = 0; q < Q; q++)
+        row.fout[q] = buffered ? out_buffer + size_t(q) * nx : destination(q, j, k);
       if (coupling) coupling->prepare_row(row, node0);
       collide_row_for_cpu(row, accel_lat, force_to_lattice, relax, partial, umax2);
       if (coupling) coupling->finish_row(row, relax, node0);
-      for (int q = 0; q < Q; q++) D3Q19::stream_row(&fnew[size_t(q) * ncell + c0], row.fout[q], nx);
+      if (buffered)
+        for (int q = 0; q < Q; q++) std::copy(row.fout[q], row.fout[q] + nx, destination(q, j, k));
+      push_row_into_walls(row, j, k);
       D3Q19::stream_copy(&rho_node[node0], row.rho, nx);
       for (int d = 0; d < 3; d++) D3Q19::stream_copy(&u_node[d * nodes + node0], row.ustar[d], nx);
     }
   D3Q19::store_fence();
+  streamed = !streamed;
   reduce_totals(partial, umax2);
 }
 
+bool FixLbeD3Q19::wall_row(int j, int k) const
+{
+  const int gy = lo[1] + j, gz = lo[2] + k;
+  return (wall[2] && gy == 0) || (wall[3] && gy == global_cells[1] - 1) || (wall[4] && gz == 0) ||
+         (wall[5] && gz == global_cells[2] - 1);
+}
+bool FixLbeD3Q19::wall_x_lo() const
+{
+  return wall[0] && lo[0] == 0;
+}
+bool FixLbeD3Q19::wall_x_hi() const
+{
+  return wall[1] && lo[0] + n[0] == global_cells[0];
+}
+
 /* ----------------------------------------------------------------------
-   the populations row (j, k) pulls: direction q of node c comes from node c - c_q; those that
-   would come through a wall face come from bounce-back instead, in a copy of the row in
-   wall_buffer (Q nx)
+   the pre-collision populations of row (j, k): N_q of node x from slot qbar of x - c_q
+   (pull-push) or slot q of x (in place); in a wall row they are copied to wall_buffer (Q nx)
+   and those that come through a wall face replaced by bounce-back
 ------------------------------------------------------------------------- */
 
-void FixLbeD3Q19::pull_row(D3Q19::Row &row, int j, int k, double *wall_buffer) const
+void FixLbeD3Q19::gather_row(D3Q19::Row &row, int j, int k, double *wall_buffer) const
 {
   const int nx = n[0], c0 = cell(0, j, k);
-  for (int q = 0; q < Q; q++) {
-    const int offset =
-        D3Q19::c[q][0] * stride[0] + D3Q19::c[q][1] * stride[1] + D3Q19::c[q][2] * stride[2];
-    row.fin[q] = &f[size_t(q) * ncell + c0 - offset];
-  }
-  const bool wall_x_lo = wall[0] && lo[0] == 0,
-             wall_x_hi = wall[1] && lo[0] + nx == global_cells[0];
-  const int gy = lo[1] + j, gz = lo[2] + k;
-  const bool wall_row = (wall[2] && gy == 0) || (wall[3] && gy == global_cells[1] - 1) ||
-                        (wall[4] && gz == 0) || (wall[5] && gz == global_cells[2] - 1);
-  if (!(wall_row || wall_x_lo || wall_x_hi)) return;
+  for (int q = 0; q < Q; q++)
+    row.fin[q] = streamed ? &f[size_t(q) * ncell + c0]
+                          : &f[size_t(D3Q19::opposite(q)) * ncell + c0 - offset(q)];
+  const bool row_at_wall = wall_row(j, k), x_lo = wall_x_lo(), x_hi = wall_x_hi();
+  if (!(row_at_wall || x_lo || x_hi)) return;
   for (int q = 0; q < Q; q++) {
     std::copy(row.fin[q], row.fin[q] + nx, wall_buffer + size_t(q) * nx);
     row.fin[q] = wall_buffer + size_t(q) * nx;
   }
-  if (wall_row) {
+  if (row_at_wall) {
     for (int i = 0; i < nx; i++) bounce_back(wall_buffer, i, j, k);
   } else {
-    if (wall_x_lo) bounce_back(wall_buffer, 0, j, k);
-    if (wall_x_hi) bounce_back(wall_buffer, nx - 1, j, k);
+    if (x_lo) bounce_back(wall_buffer, 0, j, k);
+    if (x_hi) bounce_back(wall_buffer, nx - 1, j, k);
   }
+}
+
+// where N*_q of row (j, k) goes: slot q of x + c_q (pull-push) or slot qbar of x (in place);
+// the same place as the pre-collision population the row read from f last (the AA pattern)
+double *FixLbeD3Q19::destination(int q, int j, int k)
+{
+  const int c0 = cell(0, j, k);
+  return streamed ? &f[size_t(D3Q19::opposite(q)) * ncell + c0]
+                  : &f[size_t(q) * ncell + c0 + offset(q)];
+}
+
+// pull-push step: the populations of row (j, k) pushed into wall faces
+void FixLbeD3Q19::push_row_into_walls(const D3Q19::Row &row, int j, int k)
+{
+  if (streamed) return;
+  const int nx = n[0];
+  if (wall_row(j, k)) {
+    for (int i = 0; i < nx; i++) push_into_walls(row, i, j, k);
+  } else {
+    if (wall_x_lo()) push_into_walls(row, 0, j, k);
+    if (wall_x_hi()) push_into_walls(row, nx - 1, j, k);
+  }
+}
+
+// the wall face that population q of the node at global index g came through (from beyond
+// it, g - c_q outside the lattice), or -1
+int FixLbeD3Q19::wall_crossed(const int *g, int q) const
+{
+  for (int d = 0; d < 3; d++) {
+    const int src = g[d] - D3Q19::c[q][d];
+    if (src < 0 && wall[2 * d]) return 2 * d;
+    if (src >= global_cells[d] && wall[2 * d + 1]) return 2 * d + 1;
+  }
+  return -1;
 }
 
 /* ----------------------------------------------------------------------
    halfway bounce-back at wall faces for local node (i, j, k) of the current row: a population
-   that would stream in from beyond a wall face is the node's own opposite population
-   reflected there, plus 2 w rho0 c.u_wall / c_s^2 for a moving wall (Ladd 1994)
+   that would stream in from beyond a wall face is the node's own opposite post-collision
+   population reflected there (in the slot of the incoming direction, both kinds of step), plus
+   2 w rho0 c.u_wall / c_s^2 for a moving wall (Ladd 1994)
 ------------------------------------------------------------------------- */
 
 void FixLbeD3Q19::bounce_back(double *fin, int i, int j, int k) const
@@ -760,18 +837,44 @@ void FixLbeD3Q19::bounce_back(double *fin, int i, int j, int k) const
   const int c = cell(i, j, k);
   const double velocity_to_lattice = units.velocity_to_lattice();
   for (int q = 1; q < Q; q++) {
-    int face = -1;
-    for (int d = 0; d < 3 && face < 0; d++) {
-      const int src = g[d] - D3Q19::c[q][d];
-      if (src < 0 && wall[2 * d]) face = 2 * d;
-      if (src >= global_cells[d] && wall[2 * d + 1]) face = 2 * d + 1;
-    }
+    const int face = wall_crossed(g, q);
     if (face < 0) continue;
     double cu = 0.0;
     for (int d = 0; d < 3; d++) cu += D3Q19::c[q][d] * wall_u[face][d] * velocity_to_lattice;
-    fin[size_t(q) * nx + i] =
-        f[size_t(D3Q19::opposite(q)) * ncell + c] + 2.0 * D3Q19::w[q] * cu / D3Q19::CS2;
+    fin[size_t(q) * nx + i] = f[size_t(q) * ncell + c] + 2.0 * D3Q19::w[q] * cu / D3Q19::CS2;
   }
+}
+
+// pull-push step: the post-collision population N*_qbar of node (i, j, k) heading into a wall
+// face (the reflected N_q comes through it) stays at the node, in slot q.  Stored after the
+// reverse halo exchange (store_wall_pushes): the halo it receives carries that slot too, from
+// a node that would lie beyond the wall
+void FixLbeD3Q19::push_into_walls(const D3Q19::Row &row, int i, int j, int k)
+{
+  const int g[3] = {lo[0] + i, lo[1] + j, lo[2] + k};
+  const int c = cell(i, j, k);
+  for (int q = 1; q < Q; q++)
+    if (wall_crossed(g, q) >= 0)
+      wall_pushes.emplace_back(size_t(q) * ncell + c, row.fout[D3Q19::opposite(q)][i]);
+}
+
+void FixLbeD3Q19::store_wall_pushes()
+{
+  for (const auto &push : wall_pushes) f[push.first] = push.second;
+  wall_pushes.clear();
+}
+
+// N*_q of owned node (i, j, k) after the last fluid step, in either state of f; with
+// streamed = 1 the halo must hold the neighbours' populations pushed out of this rank
+// (exchange_halo(false))
+double FixLbeD3Q19::post_collision(int i, int j, int k, int q) const
+{
+  const int c = cell(i, j, k);
+  if (!streamed) return f[size_t(D3Q19::opposite(q)) * ncell + c];
+  const int g[3] = {lo[0] + i, lo[1] + j, lo[2] + k};
+  if (q != 0 && wall_crossed(g, D3Q19::opposite(q)) >= 0)
+    return f[size_t(D3Q19::opposite(q)) * ncell + c];
+  return f[size_t(q) * ncell + c + offset(q)];
 }
 
 /* ----------------------------------------------------------------------

@@ -19,6 +19,7 @@ FixStyle(lbe_d3q19,FixLbeD3Q19);
 #include <functional>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace LAMMPS_NS {
@@ -122,8 +123,13 @@ class FixLbeD3Q19 : public Fix {
   int box_warned = 0;         // this run has warned about a changed box (guard warn)
   std::array<int, 6> wall;    // 1 if face (xlo, xhi, ylo, ...) is a wall
   std::array<std::array<double, 3>, 6> wall_u;    // wall velocities (physical)
-  int stride[3], ncell;         // one halo layer per side; x rows padded to whole cache lines
-  D3Q19::LineVector f, fnew;    // populations, SoA: f[q * ncell + cell]
+  int stride[3], ncell;    // one halo layer per side; x rows start on cache lines
+  // populations, SoA f[q * ncell + cell], one array streamed in place (AA pattern,
+  // doc/lbe_theory.rst): streamed = 0, the post-collision N*_q of node x in slot qbar of x;
+  // streamed = 1, the pre-collision N_q of node x (pushed there) in slot q of x
+  D3Q19::LineVector f;
+  int streamed = 0;
+  std::vector<std::pair<size_t, double>> wall_pushes;    // (index in f, N*) of a pull-push step
   D3Q19::LineVector rho_node, u_node;    // output fields (lattice units): u_node[d * nodes + m]
   double totals[9];    // mass, momentum x y z, kinetic energy, Mach, hydrodynamic force x y z
   double sublo_seen[3], subhi_seen[3];    // the sub-domain the lattice was laid out on
@@ -157,13 +163,26 @@ class FixLbeD3Q19 : public Fix {
 
   int cell(int i, int j, int k) const
   {
-    return (k + 1) * stride[2] + (j + 1) * stride[1] + i + D3Q19::LINE;
+    return D3Q19::LINE + (k + 1) * stride[2] + (j + 1) * stride[1] + i;
+  }
+  int offset(int q) const
+  {
+    return D3Q19::c[q][0] * stride[0] + D3Q19::c[q][1] * stride[1] + D3Q19::c[q][2] * stride[2];
   }
   void setup_lattice();
-  void exchange_halo();
+  void exchange_halo(bool reverse);
   void stream_collide();
-  void pull_row(D3Q19::Row &row, int j, int k, double *wall_buffer) const;
+  void gather_row(D3Q19::Row &row, int j, int k, double *wall_buffer) const;
+  double *destination(int q, int j, int k);
+  void push_row_into_walls(const D3Q19::Row &row, int j, int k);
+  bool wall_row(int j, int k) const;
+  bool wall_x_lo() const;
+  bool wall_x_hi() const;
+  int wall_crossed(const int *g, int q) const;
   void bounce_back(double *fin, int i, int j, int k) const;
+  void push_into_walls(const D3Q19::Row &row, int i, int j, int k);
+  void store_wall_pushes();
+  double post_collision(int i, int j, int k, int q) const;
   void sum_hydro_force();
   void update_totals();
   void reduce_totals(const double *partial, double umax2);

@@ -47,7 +47,8 @@ std::array<double, 3> FixLbeD3Q19::velocity(int i, int j, int k) const
    restart file holds the lattice size and the name.  Restart files of earlier versions, with
    the fluid inside (gathered on rank 0), are still read.
      NAME.lbe: 5 doubles (LBE_FILE_MAGIC, nx, ny, nz, values per node), then per node
-     (x fastest, z slowest) the Q populations, rho and u* (lattice units)
+     (x fastest, z slowest) the Q post-collision populations N*_q of the last fluid step, rho
+     and u* (lattice units)
 ------------------------------------------------------------------------- */
 
 namespace {
@@ -87,20 +88,20 @@ void FixLbeD3Q19::pack_nodes(std::vector<double> &mine) const
   for (int k = 0; k < n[2]; k++)
     for (int j = 0; j < n[1]; j++)
       for (int i = 0; i < n[0]; i++) {
-        const int c = cell(i, j, k);
         const size_t node = node_index(i, j, k);
-        for (int q = 0; q < Q; q++) mine.push_back(f[size_t(q) * ncell + c]);
+        for (int q = 0; q < Q; q++) mine.push_back(post_collision(i, j, k, q));
         mine.push_back(rho_node[node]);
         for (int d = 0; d < 3; d++) mine.push_back(u_node[d * rho_node.size() + node]);
       }
 }
 
-// node values of (i, j, k) from v (PER_NODE values)
+// node values of (i, j, k) from v (PER_NODE values); the populations as those after a
+// fluid step of the pull-push kind (streamed = 0)
 void FixLbeD3Q19::unpack_node(int i, int j, int k, const double *v)
 {
   const int c = cell(i, j, k);
   const size_t node = node_index(i, j, k);
-  for (int q = 0; q < Q; q++) f[size_t(q) * ncell + c] = v[q];
+  for (int q = 0; q < Q; q++) f[size_t(D3Q19::opposite(q)) * ncell + c] = v[q];
   rho_node[node] = v[Q];
   for (int d = 0; d < 3; d++) u_node[d * rho_node.size() + node] = v[Q + 1 + d];
 }
@@ -142,6 +143,7 @@ void FixLbeD3Q19::write_fluid_file(const std::string &name)
     MPI_File_write_at(file, 0, header, FILE_HEADER, MPI_DOUBLE, MPI_STATUS_IGNORE);
   }
   std::vector<double> mine;
+  if (streamed) exchange_halo(false);    // the populations this rank's nodes pushed out
   pack_nodes(mine);
   MPI_Datatype block = file_block_type();
   MPI_File_set_view(file, FILE_HEADER * sizeof(double), MPI_DOUBLE, block, "native", MPI_INFO_NULL);
@@ -193,6 +195,7 @@ void FixLbeD3Q19::read_fluid_file(const std::string &written)
   for (int k = 0; k < n[2]; k++)
     for (int j = 0; j < n[1]; j++)
       for (int i = 0; i < n[0]; i++, m += PER_NODE) unpack_node(i, j, k, &mine[m]);
+  streamed = 0;
 }
 
 void FixLbeD3Q19::restart(char *buf)
@@ -225,16 +228,19 @@ void FixLbeD3Q19::restart(char *buf)
             (size_t(lo[2] + k) * global_cells[1] + lo[1] + j) * global_cells[0] + lo[0] + i;
         unpack_node(i, j, k, global + PER_NODE * gnode);
       }
+  streamed = 0;
 }
 
 /* ---------------------------------------------------------------------- */
 
 double FixLbeD3Q19::memory_usage()
 {
-  return double(f.size() + fnew.size() + rho_node.size() + u_node.size() + node_force.size() +
-                row_buffer.size() + halo_send.size() + halo_recv.size()) *
+  return double(f.size() + rho_node.size() + u_node.size() + node_force.size() + row_buffer.size() +
+                halo_send.size() + halo_recv.size()) *
              sizeof(double) +
-         double(hydro_rows) * 6 * sizeof(double) + (coupling ? coupling->memory_usage() : 0.0);
+         double(wall_pushes.capacity()) * sizeof(wall_pushes[0]) +
+         double(hydro_rows) * HYDRO_COLS * sizeof(double) +
+         (coupling ? coupling->memory_usage() : 0.0);
 }
 
 /* ----------------------------------------------------------------------

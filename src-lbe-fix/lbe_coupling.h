@@ -41,6 +41,9 @@ class LbeCoupling : protected Pointers {
   virtual void prepare_row(D3Q19::Row &, size_t /*node0*/) {}
   // after the fluid collision of a row (the post-collision populations still in row.fout)
   virtual void finish_row(const D3Q19::Row &, D3Q19::Relaxation, size_t /*node0*/) {}
+  // finish_row reads the row's pre-collision populations row.fin: the collision must not
+  // overwrite them (the fix collides into a row buffer instead of into its populations)
+  virtual bool reads_pre_collision() const { return false; }
   // after the collision of all rows: hydro of the owned automata
   virtual void forces() = 0;
   virtual double memory_usage() const { return 0.0; }

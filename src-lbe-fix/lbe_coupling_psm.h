@@ -35,6 +35,7 @@ class LbeCouplingPSM : public LbeCoupling {
   void check_setup() override;
   void map(bool first) override;
   void finish_row(const D3Q19::Row &, D3Q19::Relaxation, size_t node0) override;
+  bool reads_pre_collision() const override { return true; }
   void forces() override;
   double memory_usage() const override;
 
