@@ -369,7 +369,8 @@ void FixLbeD3Q19::setup_lattice()
   stride[2] = stride[1] * (n[1] + 2);
   ncell = D3Q19::LINE + stride[2] * (n[2] + 2);
   f.assign(size_t(Q) * ncell, 0.0);
-  streamed = 0;
+  streamed = x_halo_filled = x_return_pending = 0;
+  fold_x = domain->periodicity[0] && comm->procgrid[0] == 1;
   const size_t nodes = size_t(n[0]) * n[1] * n[2];
   rho_node.assign(nodes, 1.0);
   u_node.assign(3 * nodes, 0.0);
@@ -398,7 +399,7 @@ void FixLbeD3Q19::initialize(const std::function<void(const double *, double &, 
         rho_node[node] = rho_lat;
         for (int d = 0; d < 3; d++) u_node[d * rho_node.size() + node] = u_lat[d];
       }
-  streamed = 0;
+  streamed = x_halo_filled = x_return_pending = 0;
 }
 
 // centre of owned node `node` (physical coordinates)
@@ -534,10 +535,11 @@ void FixLbeD3Q19::step()
   // a pull-push step reads its neighbours' populations and writes into them: the halo is
   // filled before and sent back to its owners after; an in-place step touches its nodes only
   const bool pull_push = !streamed;
-  if (pull_push) exchange_halo(false);
+  if (pull_push) exchange_halo(false, x_halo_filled);
   stream_collide();    // also sums the global vector, and the hydrodynamic forces
   if (pull_push) {
-    exchange_halo(true);
+    exchange_halo(true, fold_x);
+    x_return_pending = fold_x;
     store_wall_pushes();
   }
   const double t2 = MPI_Wtime();
@@ -631,12 +633,13 @@ void FixLbeD3Q19::post_run()
    the 19 populations cross each face.
 ------------------------------------------------------------------------- */
 
-void FixLbeD3Q19::exchange_halo(bool reverse)
+void FixLbeD3Q19::exchange_halo(bool reverse, bool skip_x)
 {
   std::vector<double> &send = halo_send, &recv = halo_recv;    // kept: no page faults per step
   for (int pass = 0; pass < 3; pass++) {
     const int d = reverse ? 2 - pass : pass;
-    int range_lo[3], range_hi[3];    // ranges of the other two dimensions, halos included below d
+    if (d == 0 && skip_x) continue;    // copied in the row loop (fill_x_halo, return_x_halo)
+    int range_lo[3], range_hi[3];      // ranges of the other two dimensions, halos included below d
     for (int e = 0; e < 3; e++) {
       range_lo[e] = (e < d) ? -1 : 0;
       range_hi[e] = (e < d) ? n[e] : n[e] - 1;
@@ -658,6 +661,7 @@ void FixLbeD3Q19::exchange_halo(bool reverse)
       const int from = (up > 0 ? (at_lo && !periodic) : (at_hi && !periodic))
                            ? MPI_PROC_NULL
                            : comm->procneigh[d][up > 0 ? 0 : 1];
+      if (to == MPI_PROC_NULL && from == MPI_PROC_NULL) continue;    // walls on both sides
       int crossing[Q], ncrossing = 0;
       for (int q = 0; q < Q; q++)
         if (D3Q19::c[q][d] == slot_c) crossing[ncrossing++] = q;
@@ -731,6 +735,7 @@ void FixLbeD3Q19::stream_collide()
   for (int k = 0; k < n[2]; k++)
     for (int j = 0; j < n[1]; j++) {
       const size_t node0 = node_index(0, j, k);
+      if (fold_x && streamed) return_x_halo(j, k);
       gather_row(row, j, k, buffer);
       for (int q = 0; q < Q; q++)
         row.fout[q] = buffered ? out_buffer + size_t(q) * nx : destination(q, j, k);
@@ -740,12 +745,51 @@ void FixLbeD3Q19::stream_collide()
       if (buffered)
         for (int q = 0; q < Q; q++) std::copy(row.fout[q], row.fout[q] + nx, destination(q, j, k));
       push_row_into_walls(row, j, k);
+      if (fold_x && streamed) fill_x_halo(j, k);
       D3Q19::stream_copy(&rho_node[node0], row.rho, nx);
       for (int d = 0; d < 3; d++) D3Q19::stream_copy(&u_node[d * nodes + node0], row.ustar[d], nx);
     }
   D3Q19::store_fence();
+  if (streamed) x_halo_filled = fold_x, x_return_pending = 0;
   streamed = !streamed;
   reduce_totals(partial, umax2);
+}
+
+/* ----------------------------------------------------------------------
+   the x halo of row (j, k), x periodic on one rank (fold_x), in the in-place step while the
+   row is in cache.  return_x_halo before the row is read: the populations the last pull-push
+   step pushed through an x face of the lattice (into the halo node at the row's other end)
+   move into the row, except those whose source would lie beyond a y or z wall (their slot
+   holds the wall's population).  fill_x_halo after the row is written: the populations that
+   the next pull-push step pulls through an x face, into the halo
+------------------------------------------------------------------------- */
+
+void FixLbeD3Q19::return_x_halo(int j, int k)
+{
+  const int nx = n[0];
+  const bool check_walls = wall_row(j, k);
+  for (int end = 0; end < 2; end++) {
+    const int i = end == 0 ? 0 : nx - 1, halo = end == 0 ? nx : -1, heading = end == 0 ? 1 : -1;
+    const int g[3] = {lo[0] + i, lo[1] + j, lo[2] + k};
+    const int c = cell(i, j, k), ch = cell(halo, j, k);
+    for (int q = 1; q < Q; q++) {
+      if (D3Q19::c[q][0] != heading || (check_walls && wall_crossed(g, q) >= 0)) continue;
+      f[size_t(q) * ncell + c] = f[size_t(q) * ncell + ch];
+    }
+  }
+}
+
+void FixLbeD3Q19::fill_x_halo(int j, int k)
+{
+  const int nx = n[0];
+  for (int q = 1; q < Q; q++) {
+    if (D3Q19::c[q][0] == 0) continue;
+    // the state after this step: N*_p of node x in slot pbar; pulled through the lower face
+    // (c_p,x = +1) from the halo node -1, the image of nx - 1
+    const bool lower = D3Q19::c[q][0] == -1;
+    double *fq = &f[size_t(q) * ncell];
+    fq[cell(lower ? -1 : nx, j, k)] = fq[cell(lower ? nx - 1 : 0, j, k)];
+  }
 }
 
 bool FixLbeD3Q19::wall_row(int j, int k) const

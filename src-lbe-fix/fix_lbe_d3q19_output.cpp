@@ -143,7 +143,9 @@ void FixLbeD3Q19::write_fluid_file(const std::string &name)
     MPI_File_write_at(file, 0, header, FILE_HEADER, MPI_DOUBLE, MPI_STATUS_IGNORE);
   }
   std::vector<double> mine;
-  if (streamed) exchange_halo(false);    // the populations this rank's nodes pushed out
+  // the populations this rank's nodes pushed out; in the x halo those of a pending return
+  // (fold_x) are there already
+  if (streamed) exchange_halo(false, x_return_pending);
   pack_nodes(mine);
   MPI_Datatype block = file_block_type();
   MPI_File_set_view(file, FILE_HEADER * sizeof(double), MPI_DOUBLE, block, "native", MPI_INFO_NULL);
@@ -195,7 +197,7 @@ void FixLbeD3Q19::read_fluid_file(const std::string &written)
   for (int k = 0; k < n[2]; k++)
     for (int j = 0; j < n[1]; j++)
       for (int i = 0; i < n[0]; i++, m += PER_NODE) unpack_node(i, j, k, &mine[m]);
-  streamed = 0;
+  streamed = x_halo_filled = x_return_pending = 0;
 }
 
 void FixLbeD3Q19::restart(char *buf)
@@ -228,7 +230,7 @@ void FixLbeD3Q19::restart(char *buf)
             (size_t(lo[2] + k) * global_cells[1] + lo[1] + j) * global_cells[0] + lo[0] + i;
         unpack_node(i, j, k, global + PER_NODE * gnode);
       }
-  streamed = 0;
+  streamed = x_halo_filled = x_return_pending = 0;
 }
 
 /* ---------------------------------------------------------------------- */

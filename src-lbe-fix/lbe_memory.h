@@ -22,15 +22,14 @@ namespace LAMMPS_NS {
 namespace D3Q19 {
 
 /* ----------------------------------------------------------------------
-   Streaming stores.  An ordinary store first reads the destination's cache line
-   (write-allocate): a third of a pull step's memory traffic.  The kernel computes a row in a
-   buffer that stays in cache and stream_copy() writes it back with non-temporal stores
-   (SSE2: every x86-64), which skip that read; they pay off only for whole cache lines, so the
-   lattice arrays are line-aligned (LineVector), every lattice row starts on a line and is
-   streamed to the end of its last line (stream_row: rows are padded); in a dense array a row's
-   partial last line is written the ordinary way.  Elsewhere, or for a destination off a line,
-   it is a plain copy.  store_fence() orders the streamed data before anything another process
-   could read.
+   Streaming stores.  An ordinary store to a line not in cache first reads it
+   (write-allocate).  The populations are written back into the lines the step has just read
+   (in place, no such read); the fields a row produces (density, u*) go to arrays not read by
+   the step: the kernel computes them in a buffer that stays in cache and stream_copy() writes
+   them with non-temporal stores (SSE2: every x86-64), which skip that read.  They pay off
+   only for whole cache lines (the arrays are line-aligned, LineVector); a row's partial last
+   line is written the ordinary way.  Elsewhere, or for a destination off a line, it is a plain
+   copy.  store_fence() orders the streamed data before anything another process could read.
 ------------------------------------------------------------------------- */
 
 constexpr int LINE = 8;    // doubles per 64-byte cache line
@@ -44,8 +43,8 @@ template <typename T> struct LineAllocator {
   using value_type = T;
   LineAllocator() = default;
   template <typename U> LineAllocator(const LineAllocator<U> &) {}
-  // large arrays on 2 MB boundaries, offered to the kernel as transparent huge pages: the pull
-  // step walks 19 + 23 streams, a page each per few rows with 4 kB pages
+  // large arrays on 2 MB boundaries, offered to the kernel as transparent huge pages: a fluid
+  // step walks 19 + 4 streams, a page each per few rows with 4 kB pages
   static constexpr std::size_t HUGE_PAGE = std::size_t(2) << 20;
   static std::size_t alignment(std::size_t n)
   {
@@ -85,14 +84,6 @@ inline void stream_copy(double *dst, const double *src, int n)
       _mm_stream_pd(dst + i, _mm_loadu_pd(src + i));
 #endif
   for (; i < n; i++) dst[i] = src[i];
-}
-
-// a lattice row of n values into a padded row that starts a cache line: the rest of the last
-// line is written too (with whatever src holds there), so every line is streamed whole; the
-// slots after a row are its x halo (refilled before it is read) and padding
-inline void stream_row(double *dst, const double *src, int n)
-{
-  stream_copy(dst, src, (n + LINE - 1) / LINE * LINE);
 }
 
 inline void store_fence()

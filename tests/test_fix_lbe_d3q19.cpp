@@ -96,9 +96,8 @@ TEST(D3Q19Kernel, RowKernelEqualsNodeKernel)
 
 /* ----------------------------------------------------------------------
    the write-back of a row: stream_copy() writes exactly the n values, to line-aligned and
-   unaligned destinations alike (streaming stores only on whole aligned lines); stream_row()
-   fills the rest of the last line and not a slot more; lattice arrays start on a cache line,
-   large ones on a 2 MB huge page
+   unaligned destinations alike (streaming stores only on whole aligned lines); lattice arrays
+   start on a cache line, large ones on a 2 MB huge page
 ------------------------------------------------------------------------- */
 
 TEST(D3Q19Kernel, StreamingWriteBackCopiesExactly)
@@ -117,16 +116,6 @@ TEST(D3Q19Kernel, StreamingWriteBackCopiesExactly)
         const bool inside = i >= shift && i < shift + n;
         ASSERT_EQ(dst[i], inside ? src[i - shift] : -1.0) << "shift " << shift << " n " << n;
       }
-    }
-  }
-  for (int n = 1; n <= 2 * L + 1; n++) {
-    std::fill(dst.begin(), dst.end(), -1.0);
-    D3Q19::stream_row(dst.data() + L, src.data(), n);
-    D3Q19::store_fence();
-    const int written = (n + L - 1) / L * L;
-    for (int i = 0; i < int(dst.size()); i++) {
-      const bool inside = i >= L && i < L + written;
-      ASSERT_EQ(dst[i], inside ? src[i - L] : -1.0) << "n " << n;
     }
   }
   D3Q19::LineVector large(size_t(1) << 20);    // 8 MB
