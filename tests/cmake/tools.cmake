@@ -25,12 +25,14 @@ foreach(np ${_tillage_mesh_ranks})
   set_tests_properties(cli.tillage_mesh.np${np} PROPERTIES TIMEOUT 150)
 endforeach()
 
-# the HTML user guide builds without a warning (broken references, unknown pages, bad markup)
+# the HTML user guide builds without a warning (broken references, unknown pages, bad markup);
+# -E: every page read again (the saved environment would skip the unchanged ones, and a warning
+# of a page read by an earlier run would not show again)
 if(NOT SPHINX_BUILD)
   message(FATAL_ERROR "the tests build the HTML pages: sphinx-build not found (Debian: "
                       "python3-sphinx, installed by scripts/setup.sh)")
 endif()
-add_test(NAME doc.html COMMAND ${SPHINX_BUILD} -W --keep-going -q -b html -d
+add_test(NAME doc.html COMMAND ${SPHINX_BUILD} -E -W --keep-going -q -b html -d
                                ${CMAKE_CURRENT_BINARY_DIR}/doc-doctrees ${CMAKE_SOURCE_DIR}/doc
                                ${CMAKE_CURRENT_BINARY_DIR}/doc-html)
 set_tests_properties(doc.html PROPERTIES TIMEOUT 300 LABELS "doc")
