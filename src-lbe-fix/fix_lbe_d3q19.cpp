@@ -908,9 +908,10 @@ void FixLbeD3Q19::store_wall_pushes()
   wall_pushes.clear();
 }
 
-// N*_q of owned node (i, j, k) after the last fluid step, in either state of f; with
-// streamed = 1 the halo must hold the neighbours' populations pushed out of this rank
-// (exchange_halo(false))
+// N*_q of owned node (i, j, k) after the last fluid step, in either state of f.  With
+// streamed = 1 it is where the node pushed it: slot q of x + c_q, a halo node too (the reverse
+// exchange sends copies, and no rank writes a slot whose population comes from a node of
+// another rank), or, pushed into a wall, slot qbar of x
 double FixLbeD3Q19::post_collision(int i, int j, int k, int q) const
 {
   const int c = cell(i, j, k);

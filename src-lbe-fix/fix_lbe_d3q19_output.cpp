@@ -143,9 +143,6 @@ void FixLbeD3Q19::write_fluid_file(const std::string &name)
     MPI_File_write_at(file, 0, header, FILE_HEADER, MPI_DOUBLE, MPI_STATUS_IGNORE);
   }
   std::vector<double> mine;
-  // the populations this rank's nodes pushed out; in the x halo those of a pending return
-  // (fold_x) are there already
-  if (streamed) exchange_halo(false, x_return_pending);
   pack_nodes(mine);
   MPI_Datatype block = file_block_type();
   MPI_File_set_view(file, FILE_HEADER * sizeof(double), MPI_DOUBLE, block, "native", MPI_INFO_NULL);

@@ -346,18 +346,24 @@ TEST_F(FixLbeDecomposition, SameFieldsOnAnyRankCountAndGrid)
   }
 }
 
+// written after an even and an odd number of fluid steps: the populations stream in place,
+// and an odd count leaves them pushed to the neighbours' slots (on one rank in x, the x halo's
+// share still to be moved into the rows), which the restart writes in the usual order
 TEST_F(FixLbeDecomposition, RestartContinuesBitForBit)
 {
   const std::string file = scratch("restart");
-  run_vortex("", 100);
-  command("write_restart " + file);
-  command("run 100 post no");
-  const auto continuous = global_velocity(0);
-  commands({"clear", "read_restart " + file, "timestep 1.0",
-            "fix lb all lbe_d3q19 dx 1.0 rho 1.0 nu 0.1 force 1e-6 0 0 wall zlo wall zhi "
-            "velocity 0 0.01 0",
-            "run 100 post no"});
-  EXPECT_EQ(global_velocity(0), continuous);
+  for (int before : {100, 101}) {
+    command("clear");
+    run_vortex("", before);
+    command("write_restart " + file);
+    command("run 100 post no");
+    const auto continuous = global_velocity(0);
+    commands({"clear", "read_restart " + file, "timestep 1.0",
+              "fix lb all lbe_d3q19 dx 1.0 rho 1.0 nu 0.1 force 1e-6 0 0 wall zlo wall zhi "
+              "velocity 0 0.01 0",
+              "run 100 post no"});
+    EXPECT_EQ(global_velocity(0), continuous) << "restart after " << before << " steps";
+  }
   MPI_Barrier(MPI_COMM_WORLD);
   if (me == 0) {
     std::remove(file.c_str());
