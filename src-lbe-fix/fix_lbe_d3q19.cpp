@@ -369,7 +369,7 @@ void FixLbeD3Q19::setup_lattice()
   stride[2] = stride[1] * (n[1] + 2);
   ncell = D3Q19::LINE + stride[2] * (n[2] + 2);
   f.assign(size_t(Q) * ncell, 0.0);
-  streamed = x_halo_filled = x_return_pending = 0;
+  streamed = 0;
   fold_x = domain->periodicity[0] && comm->procgrid[0] == 1;
   const size_t nodes = size_t(n[0]) * n[1] * n[2];
   rho_node.assign(nodes, 1.0);
@@ -399,7 +399,18 @@ void FixLbeD3Q19::initialize(const std::function<void(const double *, double &, 
         rho_node[node] = rho_lat;
         for (int d = 0; d < 3; d++) u_node[d * rho_node.size() + node] = u_lat[d];
       }
-  streamed = x_halo_filled = x_return_pending = 0;
+  set_local_state();
+}
+
+// the populations were set as those after an in-place step (initial field, restart): the next
+// step is a pull-push step, and with fold_x its x halo is filled here, as an in-place step
+// fills it
+void FixLbeD3Q19::set_local_state()
+{
+  streamed = 0;
+  if (!fold_x) return;
+  for (int k = 0; k < n[2]; k++)
+    for (int j = 0; j < n[1]; j++) fill_x_halo(j, k);
 }
 
 // centre of owned node `node` (physical coordinates)
@@ -535,11 +546,10 @@ void FixLbeD3Q19::step()
   // a pull-push step reads its neighbours' populations and writes into them: the halo is
   // filled before and sent back to its owners after; an in-place step touches its nodes only
   const bool pull_push = !streamed;
-  if (pull_push) exchange_halo(false, x_halo_filled);
+  if (pull_push) exchange_halo(false, fold_x);
   stream_collide();    // also sums the global vector, and the hydrodynamic forces
   if (pull_push) {
     exchange_halo(true, fold_x);
-    x_return_pending = fold_x;
     store_wall_pushes();
   }
   const double t2 = MPI_Wtime();
@@ -750,7 +760,6 @@ void FixLbeD3Q19::stream_collide()
       for (int d = 0; d < 3; d++) D3Q19::stream_copy(&u_node[d * nodes + node0], row.ustar[d], nx);
     }
   D3Q19::store_fence();
-  if (streamed) x_halo_filled = fold_x, x_return_pending = 0;
   streamed = !streamed;
   reduce_totals(partial, umax2);
 }
@@ -807,6 +816,19 @@ bool FixLbeD3Q19::wall_x_hi() const
   return wall[1] && lo[0] + n[0] == global_cells[0];
 }
 
+// visit(i) for the nodes of row (j, k) next to a wall face: all of a row at a y or z wall, the
+// ends at x walls
+template <typename Visit> void FixLbeD3Q19::for_wall_nodes(int j, int k, Visit &&visit) const
+{
+  const int nx = n[0];
+  if (wall_row(j, k)) {
+    for (int i = 0; i < nx; i++) visit(i);
+    return;
+  }
+  if (wall_x_lo()) visit(0);
+  if (wall_x_hi()) visit(nx - 1);
+}
+
 /* ----------------------------------------------------------------------
    the pre-collision populations of row (j, k): N_q of node x from slot qbar of x - c_q
    (pull-push) or slot q of x (in place); in a wall row they are copied to wall_buffer (Q nx)
@@ -819,18 +841,12 @@ void FixLbeD3Q19::gather_row(D3Q19::Row &row, int j, int k, double *wall_buffer)
   for (int q = 0; q < Q; q++)
     row.fin[q] = streamed ? &f[size_t(q) * ncell + c0]
                           : &f[size_t(D3Q19::opposite(q)) * ncell + c0 - offset(q)];
-  const bool row_at_wall = wall_row(j, k), x_lo = wall_x_lo(), x_hi = wall_x_hi();
-  if (!(row_at_wall || x_lo || x_hi)) return;
+  if (!(wall_row(j, k) || wall_x_lo() || wall_x_hi())) return;
   for (int q = 0; q < Q; q++) {
     std::copy(row.fin[q], row.fin[q] + nx, wall_buffer + size_t(q) * nx);
     row.fin[q] = wall_buffer + size_t(q) * nx;
   }
-  if (row_at_wall) {
-    for (int i = 0; i < nx; i++) bounce_back(wall_buffer, i, j, k);
-  } else {
-    if (x_lo) bounce_back(wall_buffer, 0, j, k);
-    if (x_hi) bounce_back(wall_buffer, nx - 1, j, k);
-  }
+  for_wall_nodes(j, k, [&](int i) { bounce_back(wall_buffer, i, j, k); });
 }
 
 // where N*_q of row (j, k) goes: slot q of x + c_q (pull-push) or slot qbar of x (in place);
@@ -846,13 +862,7 @@ double *FixLbeD3Q19::destination(int q, int j, int k)
 void FixLbeD3Q19::push_row_into_walls(const D3Q19::Row &row, int j, int k)
 {
   if (streamed) return;
-  const int nx = n[0];
-  if (wall_row(j, k)) {
-    for (int i = 0; i < nx; i++) push_into_walls(row, i, j, k);
-  } else {
-    if (wall_x_lo()) push_into_walls(row, 0, j, k);
-    if (wall_x_hi()) push_into_walls(row, nx - 1, j, k);
-  }
+  for_wall_nodes(j, k, [&](int i) { push_into_walls(row, i, j, k); });
 }
 
 // the wall face that population q of the node at global index g came through (from beyond

@@ -130,10 +130,8 @@ class FixLbeD3Q19 : public Fix {
   D3Q19::LineVector f;
   int streamed = 0;
   // x periodic and this rank alone in x: the x halo is copied inside the in-place step's row
-  // loop (the row in cache), not by exchange_halo; x_halo_filled: it holds the interior's
-  // populations (for the next pull-push step); x_return_pending: a pull-push step's
-  // populations pushed into it are still to be moved into the row (by the next in-place step)
-  int fold_x = 0, x_halo_filled = 0, x_return_pending = 0;
+  // loop (the row in cache), not by exchange_halo
+  int fold_x = 0;
   std::vector<std::pair<size_t, double>> wall_pushes;    // (index in f, N*) of a pull-push step
   D3Q19::LineVector rho_node, u_node;    // output fields (lattice units): u_node[d * nodes + m]
   double totals[9];    // mass, momentum x y z, kinetic energy, Mach, hydrodynamic force x y z
@@ -177,6 +175,8 @@ class FixLbeD3Q19 : public Fix {
   void setup_lattice();
   void exchange_halo(bool reverse, bool skip_x);
   void fill_x_halo(int j, int k);
+  void set_local_state();
+  template <typename Visit> void for_wall_nodes(int j, int k, Visit &&visit) const;
   void return_x_halo(int j, int k);
   void stream_collide();
   void gather_row(D3Q19::Row &row, int j, int k, double *wall_buffer) const;

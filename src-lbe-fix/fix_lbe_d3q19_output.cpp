@@ -194,7 +194,7 @@ void FixLbeD3Q19::read_fluid_file(const std::string &written)
   for (int k = 0; k < n[2]; k++)
     for (int j = 0; j < n[1]; j++)
       for (int i = 0; i < n[0]; i++, m += PER_NODE) unpack_node(i, j, k, &mine[m]);
-  streamed = x_halo_filled = x_return_pending = 0;
+  set_local_state();
 }
 
 void FixLbeD3Q19::restart(char *buf)
@@ -227,7 +227,7 @@ void FixLbeD3Q19::restart(char *buf)
             (size_t(lo[2] + k) * global_cells[1] + lo[1] + j) * global_cells[0] + lo[0] + i;
         unpack_node(i, j, k, global + PER_NODE * gnode);
       }
-  streamed = x_halo_filled = x_return_pending = 0;
+  set_local_state();
 }
 
 /* ---------------------------------------------------------------------- */
