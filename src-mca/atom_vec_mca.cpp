@@ -262,7 +262,7 @@ void AtomVecMCA::pack_restart_pre(int ilocal)
 {
   AtomVecSphere::pack_restart_pre(ilocal);
   if (ilocal != 0) return;
-  PairMCA::mirror_pair_histories(force);
+  PairMCA::store_pair_histories(force);
 }
 
 /* ---------------------------------------------------------------------- */

@@ -76,7 +76,7 @@ void ComputeMCABondLocal::compute_local()
   if (!pair->pressure)
     error->all(FLERR, "compute mca/bond/local: pair_style mca has not computed forces yet "
                       "(invoke it after a run or run 0)");
-  pair->mirror_pair_histories();    // j's entries of owned pairs take i's histories
+  pair->store_pair_histories();    // the entries take the histories advanced since the list build
   size_local_rows = count_or_fill(false);
   grow(size_local_rows);
   count_or_fill(true);

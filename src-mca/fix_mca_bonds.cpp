@@ -104,7 +104,7 @@ int FixMCABonds::setmask()
 
 void FixMCABonds::mirror_histories()
 {
-  PairMCA::mirror_pair_histories(force);
+  PairMCA::store_pair_histories(force);
 }
 
 /* ----------------------------------------------------------------------

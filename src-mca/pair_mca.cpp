@@ -58,8 +58,8 @@ PairMCA::PairMCA(LAMMPS *lmp)
     : Pair(lmp), strain_sum(nullptr), nbonded(nullptr), pressure(nullptr), stress(nullptr),
       cluster_stress(nullptr), stress_requested(0), nbreaks(0), rebond(0),
       solid_fraction(DEFAULT_SOLID_FRACTION), param(nullptr), given(nullptr), cut(nullptr),
-      type_maxrad(nullptr), type_maxr0(nullptr), max_bond_cut(0.0), nmax(0), maxpairs(0),
-      pair_entry(nullptr)
+      type_maxrad(nullptr), type_maxr0(nullptr), max_bond_cut(0.0), nmax(0), maxlinks(0),
+      links(nullptr)
 {
   single_enable = 1;
   restartinfo = 1;
@@ -79,7 +79,7 @@ PairMCA::~PairMCA()
   memory->destroy(pressure);
   memory->destroy(stress);
   memory->destroy(cluster_stress);
-  memory->destroy(pair_entry);
+  memory->sfree(links);
   if (allocated) {
     memory->destroy(setflag);
     memory->destroy(cutsq);
@@ -325,22 +325,30 @@ void PairMCA::compute(int eflag, int vflag)
   // as LAMMPS's granular styles: the force evaluation of a run's setup does not advance the
   // shear histories, so a run split by a restart integrates them exactly like an unsplit one
   compute_forces(eflag, update->setupflag ? 0.0 : update->dt);
-  mirrors_stale = true;
+  histories_pending = true;
   check_finite_forces();
   if (fail_by_stress) break_by_stress();
 }
 
 /* ----------------------------------------------------------------------
-   entry index of every neighbor pair in i's list and (owned j) in j's list, looked up when
-   the list is rebuilt and kept until the next rebuild (atoms neither move between ranks nor
-   get sorted in between); free entries are dropped only here, so the indices stay valid
+   the link of every neighbor pair: entry index in i's list and (owned j) in j's list, looked
+   up when the list is rebuilt and kept until the next rebuild (atoms neither move between
+   ranks nor get sorted in between; free entries are dropped only here, so the indices stay
+   valid), with the state, r0 and shear history of i's entry
 ------------------------------------------------------------------------- */
+
+void PairMCA::set_link(PairLink &l, const Entry *e)
+{
+  l.state = e ? e->state : 0;
+  l.r0 = e ? e->r0 : 0.0;
+  for (int d = 0; d < 3; d++) l.gamma[d] = e ? e->gamma[d] : 0.0;
+}
 
 void PairMCA::link_entries()
 {
-  if (mirrors_stale)
+  if (histories_pending)
     error->one(FLERR,
-               "pair_style mca: atoms moved before the bond histories were mirrored (fix {} "
+               "pair_style mca: atoms moved before the bond histories were stored (fix {} "
                "must exist and come before any other fix with a pre_exchange step)",
                FixMCABonds::DEFAULT_ID);
   const int nlocal = atom->nlocal;
@@ -349,15 +357,17 @@ void PairMCA::link_entries()
   const int *ilist = list->ilist, *numneigh = list->numneigh;
   int npairs = 0;
   for (int ii = 0; ii < inum; ii++) npairs += numneigh[ilist[ii]];
-  if (2 * npairs > maxpairs) {
-    maxpairs = 2 * npairs + 1024;
-    memory->destroy(pair_entry);
-    memory->create(pair_entry, maxpairs, "pair:mca_pair_entry");
+  if (npairs > maxlinks) {
+    maxlinks = npairs + 512;
+    memory->sfree(links);
+    links = (PairLink *)memory->smalloc(sizeof(PairLink) * maxlinks, "pair:mca_links");
   }
   const tagint *tag = atom->tag;
   for_each_neighbor_pair([&](int i, int j, int p) {
-    pair_entry[2 * p] = avec->find_entry(i, tag[j]);
-    pair_entry[2 * p + 1] = (j < nlocal) ? avec->find_entry(j, tag[i]) : -1;
+    PairLink &l = links[p];
+    l.mi = avec->find_entry(i, tag[j]);
+    l.mj = (j < nlocal) ? avec->find_entry(j, tag[i]) : -1;
+    set_link(l, l.mi >= 0 ? &avec->entry(i, l.mi) : nullptr);
   });
 }
 
@@ -375,33 +385,37 @@ void PairMCA::update_bond_states()
   for (int i = 0; i < nlocal; i++) strain_sum[i] = 0.0, nbonded[i] = 0;
 
   for_each_neighbor_pair([&](int i, int j, int p) {
-    const int mi = pair_entry[2 * p], mj = pair_entry[2 * p + 1];
-    if (mi < 0) return;
-    Entry &ei = avec->entry(i, mi);
-    if (!(ei.bonded() || ei.was_bonded())) return;
-    if (j < nlocal && mj < 0)
+    PairLink &l = links[p];    // l.state is 0 where i has no entry
+    if (!(l.state & (Entry::BONDED | Entry::WAS_BONDED))) return;
+    if (j < nlocal && l.mj < 0)
       error->one(FLERR, "pair_style mca: bond {}-{} is listed only on atom {}", tag[i], tag[j],
                  tag[i]);
-    Entry *ej = (mj >= 0) ? &avec->entry(j, mj) : nullptr;
+    const bool owned_j = l.mj >= 0;
 
     const double r = (vec(x[j]) - vec(x[i])).norm();
     const Coeffs &c = param[type[i]][type[j]];
     // a bond whose strength the last step's forces exceeded breaks now; not in a run's setup,
     // which repeats the last step's force evaluation
-    const bool strength_exceeded = ei.breaking() && !update->setupflag;
-    if (ei.bonded() && (strength_exceeded || r > ei.r0 * (1.0 + c.eps_max))) {
+    const bool strength_exceeded = (l.state & Entry::BREAKING) && !update->setupflag;
+    const bool bonded = l.state & Entry::BONDED;
+    if (bonded && (strength_exceeded || r > l.r0 * (1.0 + c.eps_max))) {
+      Entry &ei = avec->entry(i, l.mi);
       ei.break_bond();
-      if (ej) ej->break_bond();
+      for (int d = 0; d < 3; d++) ei.gamma[d] = l.gamma[d];    // the history at the break
+      if (owned_j) avec->entry(j, l.mj).break_bond();
+      l.state = ei.state;
       if (j < nlocal || tag[i] < tag[j]) nbreaks++;    // a boundary pair is seen on two ranks
-    } else if (!ei.bonded() && rebond && r <= ei.r0) {
+    } else if (!bonded && rebond && r <= l.r0) {
+      Entry &ei = avec->entry(i, l.mi);
       ei.rebond();
-      if (ej) ej->rebond();
+      if (owned_j) avec->entry(j, l.mj).rebond();
+      set_link(l, &ei);
     }
-    if (!ei.bonded()) return;
-    const double strain = MCA::bond_strain(r, ei.r0);
+    if (!(l.state & Entry::BONDED)) return;
+    const double strain = MCA::bond_strain(r, l.r0);
     strain_sum[i] += strain;
     nbonded[i]++;
-    if (ej) {
+    if (owned_j) {
       strain_sum[j] += strain;
       nbonded[j]++;
     }
@@ -430,7 +444,7 @@ void PairMCA::report_unseen_bond()
 {
   const int nlocal = atom->nlocal;
   for_each_neighbor_pair([&](int i, int j, int p) {
-    const int mi = pair_entry[2 * p], mj = pair_entry[2 * p + 1];
+    const int mi = links[p].mi, mj = links[p].mj;
     if (mi >= 0 && avec->entry(i, mi).bonded()) avec->entry(i, mi).state |= Entry::SEEN;
     if (j < nlocal && mj >= 0 && avec->entry(j, mj).bonded())
       avec->entry(j, mj).state |= Entry::SEEN;
@@ -480,21 +494,26 @@ void PairMCA::compute_pressures(int eflag)
 /* ----------------------------------------------------------------------
    unbonded pair: a contact that ends forgets its history (the free entry is dropped at the
    next list rebuild); one that starts gets an entry (new, or an old broken bond) with zero
-   history on both owned sides.  Returns false if the pair is apart.
+   history on both owned sides.  Both owned sides carry the same state bits, so i's link
+   stands for both.  Returns false if the pair is apart.
 ------------------------------------------------------------------------- */
 
-bool PairMCA::track_contact(int i, int j, int &mi, int &mj, bool touching)
+bool PairMCA::track_contact(int i, int j, PairLink &l, bool touching)
 {
   const tagint *tag = atom->tag;
+  const bool in_contact = l.state & Entry::CONTACT;
   if (!touching) {
-    if (mi >= 0 && avec->entry(i, mi).in_contact()) avec->entry(i, mi).end_contact();
-    if (mj >= 0 && avec->entry(j, mj).in_contact()) avec->entry(j, mj).end_contact();
+    if (!in_contact) return false;
+    avec->entry(i, l.mi).end_contact();
+    if (l.mj >= 0) avec->entry(j, l.mj).end_contact();
+    set_link(l, &avec->entry(i, l.mi));
     return false;
   }
+  if (in_contact) return true;
   const bool owned_j = j < atom->nlocal;
   for (int side = 0; side < (owned_j ? 2 : 1); side++) {
     const int a = side ? j : i;
-    int &m = side ? mj : mi;
+    int &m = side ? l.mj : l.mi;
     if (m < 0) {
       m = avec->add_entry(a, side ? tag[i] : tag[j], Entry::CONTACT,
                           atom->radius[i] + atom->radius[j]);
@@ -503,27 +522,29 @@ bool PairMCA::track_contact(int i, int j, int &mi, int &mj, bool touching)
                    "pair_style mca: atom {} has more than atom_style mca maxbond = {} bonds "
                    "and contacts; use a larger maxbond",
                    tag[a], avec->maxbond());
-    } else if (!avec->entry(a, m).in_contact()) {
+    } else {
       avec->entry(a, m).start_contact();
     }
   }
+  set_link(l, &avec->entry(i, l.mi));
   return true;
 }
 
 /* ----------------------------------------------------------------------
    force and energy of one pair (the force on i; on j the opposite): central (bond Hooke +
    volume force, or repulsive contact), normal damping, tangential viscous + shear spring on
-   the shear-angle history, Coulomb cap for contacts; advances the history in e (i's entry)
+   the shear-angle history, Coulomb cap for contacts; advances the shear history in the
+   pair's link l and the rotation histories in e (i's entry)
 ------------------------------------------------------------------------- */
 
 inline PairMCA::PairForce PairMCA::pair_force(const Coeffs &c, const PairGeometry &g, bool bonded,
-                                              Entry &e, double dt, int eflag) const
+                                              PairLink &l, Entry &e, double dt, int eflag) const
 {
   PairForce out;
   Vec3 f_normal;
-  const double r_ref = bonded ? e.r0 : g.radsum;
+  const double r_ref = bonded ? l.r0 : g.radsum;
   if (bonded) {
-    f_normal = MCA::hooke_force(c.k, g.r, e.r0, g.n) + MCA::volume_force(g.pa_i, g.pa_j, e.r0, g.n);
+    f_normal = MCA::hooke_force(c.k, g.r, l.r0, g.n) + MCA::volume_force(g.pa_i, g.pa_j, l.r0, g.n);
     out.normal_elastic = f_normal.dot(g.n);
   } else {
     f_normal = MCA::contact_force(c.k, g.r, g.radsum, g.n);
@@ -531,7 +552,7 @@ inline PairMCA::PairForce PairMCA::pair_force(const Coeffs &c, const PairGeometr
   if (eflag) out.energy = MCA::hooke_energy(c.k, g.r, r_ref);
   f_normal += MCA::normal_damping(c.eta_n, g.dv, g.n);
 
-  Vec3 gamma(e.gamma[0], e.gamma[1], e.gamma[2]);
+  Vec3 gamma(l.gamma[0], l.gamma[1], l.gamma[2]);
   MCA::rotate_history(gamma, g.n);
   gamma += MCA::shear_angle_rate(r_ref, g.dv_t) * dt;
   const Vec3 f_viscous = MCA::viscous_force(c.eta, g.r, g.dv_t);
@@ -539,7 +560,7 @@ inline PairMCA::PairForce PairMCA::pair_force(const Coeffs &c, const PairGeometr
   if (!bonded) MCA::coulomb_cap(c.mu, f_normal.norm(), c.g, f_viscous, gamma, out.tangential);
   if (bonded && eflag) out.energy += MCA::shear_energy(c.g, r_ref, gamma);
   if (bonded) out.shear_elastic = MCA::shear_force(c.g, gamma);
-  for (int d = 0; d < 3; d++) e.gamma[d] = gamma[d];
+  for (int d = 0; d < 3; d++) l.gamma[d] = gamma[d];
   out.total = f_normal + out.tangential;
   if (bonded && (c.bend > 0.0 || c.twist > 0.0)) bond_couple(c, g, e, dt, out);
   if (!bonded && c.mu_r > 0.0) rolling_couple(c, g, f_normal.norm(), e, dt, out);
@@ -667,17 +688,13 @@ void PairMCA::compute_forces(int eflag, double dt)
   double moment_i[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};    // i's share of its stress, this i
 
   auto visit = [&](int i, int j, int p) {
-    int mi = pair_entry[2 * p], mj = pair_entry[2 * p + 1];
+    PairLink &l = links[p];
     PairGeometry g;
     const Vec3 del = vec(x[j]) - vec(x[i]);
     const double rsq = del.squaredNorm();
     g.radsum = radius[i] + radius[j];
-    const bool bonded = mi >= 0 && avec->entry(i, mi).bonded();
-    if (!bonded) {
-      if (!track_contact(i, j, mi, mj, rsq < g.radsum * g.radsum)) return;
-      pair_entry[2 * p] = mi;
-      pair_entry[2 * p + 1] = mj;
-    }
+    const bool bonded = l.state & Entry::BONDED;
+    if (!bonded && !track_contact(i, j, l, rsq < g.radsum * g.radsum)) return;
     g.r = sqrt(rsq);
     g.n = del / g.r;
     g.dv = vec(v[j]) - vec(v[i]);
@@ -692,16 +709,13 @@ void PairMCA::compute_forces(int eflag, double dt)
       g.pa_j = pressure[j] * MCA::volume_scale(radius[j]);
     }
 
-    Entry &ei = avec->entry(i, mi);
+    Entry &ei = avec->entry(i, l.mi);
     const Coeffs &c = param[type[i]][type[j]];
-    // the histories advance in i's entry only (j's: mirror_pair_histories)
-    const PairForce pf = pair_force(c, g, bonded, ei, dt, eflag);
+    // the histories advance in the link and i's entry only (both entries: store_pair_histories)
+    const PairForce pf = pair_force(c, g, bonded, l, ei, dt, eflag);
     if (bonded && c.failure == FAIL_BOND &&
-        bond_strength_exceeded(c, friction_of(type[i], type[j]).tan_phi, pf, g.rmin)) {
-      // this step's force stands; the bond breaks at the start of the next force evaluation
-      ei.state |= Entry::BREAKING;
-      if (mj >= 0) avec->entry(j, mj).state |= Entry::BREAKING;
-    }
+        bond_strength_exceeded(c, friction_of(type[i], type[j]).tan_phi, pf, g.rmin))
+      mark_breaking(i, j, l);    // this step's force stands; the bond breaks at the next
     if (bonded && fail_by_stress) bonded_pairs.push_back({i, j, p});
 
     add_to(f[i], pf.total);
@@ -726,29 +740,40 @@ void PairMCA::compute_forces(int eflag, double dt)
 }
 
 /* ----------------------------------------------------------------------
-   j's entry of every owned pair takes i's histories with the roles swapped; the rotation
-   histories only where their springs act (elsewhere they stay as they were on both sides)
+   i's entry of every pair takes the shear history of its link, and j's entry of an owned
+   pair i's histories with the roles swapped; the rotation histories only where their springs
+   act (elsewhere they stay as they were on both sides)
 ------------------------------------------------------------------------- */
 
-void PairMCA::mirror_pair_histories()
+void PairMCA::store_pair_histories()
 {
-  if (!mirrors_stale) return;
-  mirrors_stale = false;
+  if (!histories_pending) return;
+  histories_pending = false;
   const int *type = atom->type;
   for_each_neighbor_pair([&](int i, int j, int p) {
-    const int mi = pair_entry[2 * p], mj = pair_entry[2 * p + 1];
-    if (mi < 0 || mj < 0) return;
-    const Entry &ei = avec->entry(i, mi);
-    if (!(ei.bonded() || ei.in_contact())) return;    // pass 2 skipped it: nothing advanced
+    const PairLink &l = links[p];
+    // pass 2 advanced only bonds and contacts
+    if (l.mi < 0 || !(l.state & (Entry::BONDED | Entry::CONTACT))) return;
+    Entry &ei = avec->entry(i, l.mi);
+    for (int d = 0; d < 3; d++) ei.gamma[d] = l.gamma[d];
+    if (l.mj < 0) return;
     const Coeffs &c = param[type[i]][type[j]];
     const bool rotation = ei.bonded() ? (c.bend > 0.0 || c.twist > 0.0) : c.mu_r > 0.0;
-    mirror_histories(ei, avec->entry(j, mj), rotation);
+    mirror_histories(ei, avec->entry(j, l.mj), rotation);
   });
 }
 
-void PairMCA::mirror_pair_histories(Force *force)
+void PairMCA::store_pair_histories(Force *force)
 {
-  if (auto *pair = dynamic_cast<PairMCA *>(force->pair)) pair->mirror_pair_histories();
+  if (auto *pair = dynamic_cast<PairMCA *>(force->pair)) pair->store_pair_histories();
+}
+
+// a bond whose strength this step's forces exceeded: both entries and the link
+void PairMCA::mark_breaking(int i, int j, PairLink &l)
+{
+  avec->entry(i, l.mi).state |= Entry::BREAKING;
+  if (l.mj >= 0) avec->entry(j, l.mj).state |= Entry::BREAKING;
+  l.state |= Entry::BREAKING;
 }
 
 /* ----------------------------------------------------------------------
@@ -879,9 +904,7 @@ void PairMCA::break_by_stress()
       pair_stress[d] = 0.5 * (automaton_stress[i][d] + automaton_stress[j][d]);
     const FrictionAngle &f = friction_of(type[i], type[j]);
     if (!pair_stress_exceeded(c, pair_stress, f.cos_phi, f.sin_phi)) continue;
-    const int mi = pair_entry[2 * b.p], mj = pair_entry[2 * b.p + 1];
-    avec->entry(i, mi).state |= Entry::BREAKING;    // breaks at the next force evaluation
-    if (mj >= 0) avec->entry(j, mj).state |= Entry::BREAKING;
+    mark_breaking(i, j, links[b.p]);    // breaks at the next force evaluation
   }
 }
 
@@ -955,5 +978,5 @@ void *PairMCA::extract(const char *name, int &dim)
 double PairMCA::memory_usage()
 {
   return Pair::memory_usage() + double(nmax) * (14 * sizeof(double) + sizeof(int)) +
-         double(maxpairs) * sizeof(int);
+         double(maxlinks) * sizeof(PairLink);
 }

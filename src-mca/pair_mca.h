@@ -83,12 +83,14 @@ class PairMCA : public Pair {
   const Coeffs &coeffs(int itype, int jtype) const { return param[itype][jtype]; }
   double bond_cutoff() const { return max_bond_cut; }
 
-  // A pair of two owned automata advances its histories in the entry of the list's i side
-  // only; this copies them into j's entry (mirrored).  fix mca/bonds calls it before atoms
-  // move or are written (pre_exchange, end of a run, restart and data files).
-  void mirror_pair_histories();
+  // Between two list builds a pair advances its shear history in its PairLink and its
+  // rotation histories in the entry of the list's i side only; this writes them into i's
+  // entry and (mirrored) into j's.  fix mca/bonds calls it before atoms move or are written
+  // (pre_exchange, end of a run, restart and data files), and every reader of the histories
+  // before it reads.
+  void store_pair_histories();
   // the same for the pair style in use, if it is pair_style mca
-  static void mirror_pair_histories(class Force *force);
+  static void store_pair_histories(class Force *force);
 
  protected:
   int rebond;                // 1 = broken bonds re-form when pressed back to r <= r0
@@ -103,9 +105,21 @@ class PairMCA : public Pair {
   double *type_maxr0;     // largest bond r0 per type, over all entries
   double max_bond_cut;
   int nmax;
-  int maxpairs;
-  int *pair_entry;    // per neighbor pair of this step: entry index in i's list, in j's list
-  bool mirrors_stale = false;    // j's entries of owned pairs lag behind i's (see above)
+  // one neighbor pair from one list build to the next (index p in list order): where its
+  // entries are, a copy of the state and r0 of i's entry, and its shear history, which pass 2
+  // advances here - the pair loops read these 48 bytes per pair in order and leave the entry
+  // rows (128 bytes per entry, one row per automaton) alone unless a state changes or a
+  // rotation history is in use; store_pair_histories() writes the histories into the entries
+  struct PairLink {
+    int mi, mj;    // entry index in i's list, in j's list (owned j), or -1
+    int state;     // the state bits of i's entry (every change is made to both)
+    int unused;
+    double r0;          // r0 of i's entry
+    double gamma[3];    // shear-angle history of i's entry while the list lasts
+  };
+  int maxlinks;
+  PairLink *links;
+  bool histories_pending = false;    // the entries lag behind the links' histories (see above)
   // the friction angle phi of each type pair as the criteria use it, set by init_one
   struct FrictionAngle {
     double tan_phi = 0.0, cos_phi = 1.0, sin_phi = 0.0;
@@ -184,10 +198,12 @@ class PairMCA : public Pair {
   int fail_by_mohr = 0;                    // 1 if any type pair uses break mohr
   int forward_stage = FORWARD_PRESSURE;    // what the forward communication carries
 
-  bool track_contact(int i, int j, int &mi, int &mj, bool touching);
+  static void set_link(PairLink &l, const Entry *e);    // state, r0, history of e (or none)
+  void mark_breaking(int i, int j, PairLink &l);
+  bool track_contact(int i, int j, PairLink &l, bool touching);
   inline __attribute__((always_inline)) PairForce pair_force(const Coeffs &c, const PairGeometry &g,
-                                                             bool bonded, Entry &e, double dt,
-                                                             int eflag) const;
+                                                             bool bonded, PairLink &l, Entry &e,
+                                                             double dt, int eflag) const;
   void bond_couple(const Coeffs &c, const PairGeometry &g, Entry &e, double dt,
                    PairForce &out) const;
   void rolling_couple(const Coeffs &c, const PairGeometry &g, double fn, Entry &e, double dt,
