@@ -142,6 +142,7 @@ class PairMCA : public Pair {
   struct PairGeometry {
     Vec3 n, dv, dv_t, dw;
     double r = 0.0, radsum = 0.0, q_i = 0.0, q_j = 0.0, pa_i = 0.0, pa_j = 0.0;
+    double inv_r = 0.0, inv_radsum = 0.0;    // 1/r, 1/(R_i + R_j)
     double rmin = 0.0, reff = 0.0;
   };
   // force on i (on j the opposite), its tangential part (torques), pair energy; of a bond
@@ -150,6 +151,7 @@ class PairMCA : public Pair {
   // friction of a contact) on i (on j the opposite), with a bond's bending and twisting moments
   struct PairForce {
     Vec3 total, tangential, shear_elastic, couple = Vec3::Zero();
+    bool coupled = false;    // couple set (a bending/twisting or rolling spring acts)
     double energy = 0.0, normal_elastic = 0.0, bending = 0.0, twisting = 0.0, couple_energy = 0.0;
   };
 
@@ -162,7 +164,7 @@ class PairMCA : public Pair {
   void report_unseen_bond();
   void compute_pressures(int eflag);
   void compute_forces(int eflag, double dt);
-  static inline void add_torques(double *torque_i, double *torque_j, const PairGeometry &g,
+  static inline void add_torques(Vec3 &torque_i, double *torque_j, const PairGeometry &g,
                                  const PairForce &pf);
   static inline void add_moments(double *sigma_i, double q_i, double *sigma_j, double q_j,
                                  const Vec3 &n, const Vec3 &force);
@@ -204,10 +206,11 @@ class PairMCA : public Pair {
   inline __attribute__((always_inline)) PairForce pair_force(const Coeffs &c, const PairGeometry &g,
                                                              bool bonded, PairLink &l, Entry &e,
                                                              double dt, int eflag) const;
-  void bond_couple(const Coeffs &c, const PairGeometry &g, Entry &e, double dt,
-                   PairForce &out) const;
-  void rolling_couple(const Coeffs &c, const PairGeometry &g, double fn, Entry &e, double dt,
-                      PairForce &out) const;
+  inline __attribute__((always_inline)) void bond_couple(const Coeffs &c, const PairGeometry &g,
+                                                         Entry &e, double dt, PairForce &out) const;
+  inline __attribute__((always_inline)) void rolling_couple(const Coeffs &c, const PairGeometry &g,
+                                                            double fn, Entry &e, double dt,
+                                                            PairForce &out) const;
   void set_coeffs(int ilo, int ihi, int jlo, int jhi, const Coeffs &c);
   void read_material_file(int narg, char **arg);
   void check_material_units(const std::string &text, const char *name);
