@@ -492,8 +492,8 @@ void FixMCAMesh::apply_contacts(int i, const std::vector<Contact> &contacts, dou
     const Vec3 f_normal =
         MCA::contact_force(c.k, r, radsum, n) + MCA::normal_damping(c.eta_n, dv, n);
     MCA::rotate_history(gamma, n);
-    gamma += MCA::shear_angle_rate(1.0 / radsum, dv_t) * dt;
-    const Vec3 f_viscous = MCA::viscous_force(c.eta, 1.0 / r, dv_t);
+    gamma += MCA::shear_angle_rate(radsum, dv_t) * dt;
+    const Vec3 f_viscous = MCA::viscous_force(c.eta, r, dv_t);
     Vec3 f_tangential = f_viscous + MCA::shear_force(c.g, gamma);
     MCA::coulomb_cap(c.mu, f_normal.norm(), c.g, f_viscous, gamma, f_tangential);
     const Vec3 total = f_normal + f_tangential;

@@ -47,44 +47,32 @@ inline Vec3 normal_damping(double eta_n, const Vec3 &dv, const Vec3 &n)
 inline Vec3 tangential_slip_velocity(const Vec3 &dv, const Vec3 &w_i, const Vec3 &w_j, double q_i,
                                      double q_j, const Vec3 &n)
 {
-  // (q_i w_i + q_j w_j) x n lies in the tangent plane: only dv has a normal part
-  return dv - dv.dot(n) * n - (q_i * w_i + q_j * w_j).cross(n);
+  const Vec3 slip = dv - (q_i * w_i + q_j * w_j).cross(n);
+  return slip - slip.dot(n) * n;
 }
 
-// tangential viscous force (eta / r) dv_t, given inv_r = 1/r; sign fixed so that its power
-// is <= 0
-inline Vec3 viscous_force(double eta, double inv_r, const Vec3 &dv_t)
+// tangential viscous force (eta / r) dv_t; sign fixed so that its power is <= 0
+inline Vec3 viscous_force(double eta, double r, const Vec3 &dv_t)
 {
-  return (eta * inv_r) * dv_t;
+  return (eta / r) * dv_t;
 }
 
 // keep the shear-angle history in the current tangent plane with unchanged magnitude
 inline void rotate_history(Vec3 &gamma, const Vec3 &n)
 {
-  const double before2 = gamma.squaredNorm();
-  if (before2 == 0.0) return;
-  const double normal = gamma.dot(n);
-  gamma -= normal * n;
-  // |gamma - (gamma.n) n|^2 = |gamma|^2 (1 - x), x = (gamma.n)^2 / |gamma|^2 (unit n): the
-  // scale 1/sqrt(1 - x) = 1 + x/2 + 3x^2/8 + O(x^3) (x < 1e-5: exact to 3e-16, the usual step
-  // of a history that was in the last tangent plane), else sqrt(before / after), with the
-  // projection's own norm where the normal part is large (the difference would lose digits)
-  const double x = normal * normal / before2;
-  if (x < 1e-5) {
-    gamma *= 1.0 + x * (0.5 + 0.375 * x);
-    return;
-  }
-  const double after2 = (x < 0.5) ? before2 * (1.0 - x) : gamma.squaredNorm();
-  gamma = (after2 > 0.0) ? Vec3(gamma * std::sqrt(before2 / after2)) : Vec3::Zero();
+  const double before = gamma.norm();
+  if (before == 0.0) return;
+  gamma -= gamma.dot(n) * n;
+  const double after = gamma.norm();
+  gamma = (after > 0.0) ? Vec3(gamma * (before / after)) : Vec3::Zero();
 }
 
-// shear-angle rate dGamma/dt = (2/r_ref) dv_t, given inv_r_ref = 1/r_ref: the article's
-// w_i + w_j - 2 w_ij for equal radii, with the pair's reference length r_ref (bond: r0,
-// contact: R_i + R_j) in place of the current r, so that the shear spring below is exactly
-// conservative
-inline Vec3 shear_angle_rate(double inv_r_ref, const Vec3 &dv_t)
+// shear-angle rate dGamma/dt = (2/r_ref) dv_t: the article's w_i + w_j - 2 w_ij for equal
+// radii, with the pair's reference length r_ref (bond: r0, contact: R_i + R_j) in place of
+// the current r, so that the shear spring below is exactly conservative
+inline Vec3 shear_angle_rate(double r_ref, const Vec3 &dv_t)
 {
-  return (2.0 * inv_r_ref) * dv_t;
+  return (2.0 / r_ref) * dv_t;
 }
 
 // shear force g Gamma: a tangential spring of stiffness 2g/r_ref on the slip s = Gamma r_ref/2
@@ -117,11 +105,10 @@ inline double automaton_pressure(double chi, double strain_sum, int nbonded)
   return nbonded > 0 ? -chi * strain_sum / (DIMENSION * nbonded) : 0.0;
 }
 
-// energy-consistent volume force of a bonded pair: -(P_i A_i + P_j A_j) / r0 n, given
-// inv_r0 = 1/r0
-inline Vec3 volume_force(double PA_i, double PA_j, double inv_r0, const Vec3 &n)
+// energy-consistent volume force of a bonded pair: -(P_i A_i + P_j A_j) / r0 n
+inline Vec3 volume_force(double PA_i, double PA_j, double r0, const Vec3 &n)
 {
-  return -(PA_i + PA_j) * inv_r0 * n;
+  return -(PA_i + PA_j) / r0 * n;
 }
 // E_vol,i = 1/2 chi D M_i A_i xi_i^2
 inline double volume_energy(double chi, double area_i, double strain_sum, int nbonded)

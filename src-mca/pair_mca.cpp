@@ -543,10 +543,8 @@ inline PairMCA::PairForce PairMCA::pair_force(const Coeffs &c, const PairGeometr
   PairForce out;
   Vec3 f_normal;
   const double r_ref = bonded ? l.r0 : g.radsum;
-  const double inv_r_ref = bonded ? 1.0 / l.r0 : g.inv_radsum;
   if (bonded) {
-    f_normal =
-        MCA::hooke_force(c.k, g.r, l.r0, g.n) + MCA::volume_force(g.pa_i, g.pa_j, inv_r_ref, g.n);
+    f_normal = MCA::hooke_force(c.k, g.r, l.r0, g.n) + MCA::volume_force(g.pa_i, g.pa_j, l.r0, g.n);
     out.normal_elastic = f_normal.dot(g.n);
   } else {
     f_normal = MCA::contact_force(c.k, g.r, g.radsum, g.n);
@@ -556,8 +554,8 @@ inline PairMCA::PairForce PairMCA::pair_force(const Coeffs &c, const PairGeometr
 
   Vec3 gamma(l.gamma[0], l.gamma[1], l.gamma[2]);
   MCA::rotate_history(gamma, g.n);
-  gamma += MCA::shear_angle_rate(inv_r_ref, g.dv_t) * dt;
-  const Vec3 f_viscous = MCA::viscous_force(c.eta, g.inv_r, g.dv_t);
+  gamma += MCA::shear_angle_rate(r_ref, g.dv_t) * dt;
+  const Vec3 f_viscous = MCA::viscous_force(c.eta, g.r, g.dv_t);
   out.tangential = f_viscous + MCA::shear_force(c.g, gamma);
   if (!bonded) MCA::coulomb_cap(c.mu, f_normal.norm(), c.g, f_viscous, gamma, out.tangential);
   if (bonded && eflag) out.energy += MCA::shear_energy(c.g, r_ref, gamma);
@@ -658,25 +656,27 @@ inline bool PairMCA::bond_strength_exceeded(const Coeffs &c, double tan_phi, con
 }
 
 /* ----------------------------------------------------------------------
-   torques of a pair: q_i n x F_t + M on i (summed over i's pairs in torque_i), q_j n x F_t - M
-   on j (MCA::contact_torque and the couple M, where one acts), the cross product once; in
-   scalars, not through an Eigen temporary (which costs a store-forwarding stall when the
-   compiler loads its scalar-stored parts as a vector)
+   torques of a pair: q_i n x F_t + M on i, q_j n x F_t - M on j (MCA::contact_torque and the
+   couple M, where one acts), the cross product once; in scalars, not through an Eigen
+   temporary (which costs a store-forwarding stall when the compiler loads its scalar-stored
+   parts as a vector)
 ------------------------------------------------------------------------- */
 
-inline void PairMCA::add_torques(Vec3 &torque_i, double *torque_j, const PairGeometry &g,
+inline void PairMCA::add_torques(double *torque_i, double *torque_j, const PairGeometry &g,
                                  const PairForce &pf)
 {
   const Vec3 &n = g.n, &ft = pf.tangential;
   const double cross[3] = {n[1] * ft[2] - n[2] * ft[1], n[2] * ft[0] - n[0] * ft[2],
                            n[0] * ft[1] - n[1] * ft[0]};
-  for (int d = 0; d < 3; d++) torque_i[d] += g.q_i * cross[d];
+  if (!pf.coupled) {
+    for (int d = 0; d < 3; d++) torque_i[d] += g.q_i * cross[d];
+    if (torque_j)
+      for (int d = 0; d < 3; d++) torque_j[d] += g.q_j * cross[d];
+    return;
+  }
+  for (int d = 0; d < 3; d++) torque_i[d] += g.q_i * cross[d] + pf.couple[d];
   if (torque_j)
-    for (int d = 0; d < 3; d++) torque_j[d] += g.q_j * cross[d];
-  if (!pf.coupled) return;
-  torque_i += pf.couple;
-  if (torque_j)
-    for (int d = 0; d < 3; d++) torque_j[d] -= pf.couple[d];
+    for (int d = 0; d < 3; d++) torque_j[d] += g.q_j * cross[d] - pf.couple[d];
 }
 
 /* ----------------------------------------------------------------------
@@ -694,8 +694,7 @@ void PairMCA::compute_forces(int eflag, double dt)
     for (int i = 0; i < nlocal; i++)
       for (int c = 0; c < 6; c++) stress[i][c] = 0.0;
   bonded_pairs.clear();    // the pairs the stress criteria visit after the forces
-  double moment_i[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};     // i's share of its stress, this i
-  Vec3 force_i = Vec3::Zero(), torque_i = Vec3::Zero();    // on i from its pairs, this i
+  double moment_i[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};    // i's share of its stress, this i
 
   auto visit = [&](int i, int j, int p) {
     PairLink &l = links[p];
@@ -705,19 +704,15 @@ void PairMCA::compute_forces(int eflag, double dt)
     g.radsum = radius[i] + radius[j];
     const bool bonded = l.state & Entry::BONDED;
     if (!bonded && !track_contact(i, j, l, rsq < g.radsum * g.radsum)) return;
-    // 1/r = r / r^2: the division runs beside the square root, not after it
-    const double inv_rsq = 1.0 / rsq;
     g.r = sqrt(rsq);
-    g.inv_r = g.r * inv_rsq;
-    g.inv_radsum = 1.0 / g.radsum;
-    g.n = del * g.inv_r;
+    g.n = del / g.r;
     g.dv = vec(v[j]) - vec(v[i]);
-    g.q_i = g.r * radius[i] * g.inv_radsum;
+    g.q_i = g.r * radius[i] / g.radsum;
     g.q_j = g.r - g.q_i;
     g.dv_t = MCA::tangential_slip_velocity(g.dv, vec(omega[i]), vec(omega[j]), g.q_i, g.q_j, g.n);
     g.dw = vec(omega[j]) - vec(omega[i]);
     g.rmin = MIN(radius[i], radius[j]);
-    g.reff = radius[i] * radius[j] * g.inv_radsum;
+    g.reff = radius[i] * radius[j] / g.radsum;
     if (bonded) {
       g.pa_i = pressure[i] * MCA::volume_scale(radius[i]);
       g.pa_j = pressure[j] * MCA::volume_scale(radius[j]);
@@ -729,12 +724,12 @@ void PairMCA::compute_forces(int eflag, double dt)
     const PairForce pf = pair_force(c, g, bonded, l, ei, dt, eflag);
     if (bonded && c.failure == FAIL_BOND &&
         bond_strength_exceeded(c, friction_of(type[i], type[j]).tan_phi, pf, g.rmin))
-      mark_breaking(i, j, l);    // this step's force stands; the bond breaks at the next
+      mark_breaking(i, j, l);    // this step's force stands; it breaks at the next step
     if (bonded && fail_by_stress) bonded_pairs.push_back({i, j, p});
 
-    force_i += pf.total;
+    add_to(f[i], pf.total);
     if (j < nlocal) add_to(f[j], -pf.total);
-    add_torques(torque_i, j < nlocal ? torque[j] : nullptr, g, pf);
+    add_torques(torque[i], j < nlocal ? torque[j] : nullptr, g, pf);
     if (stress_requested)
       add_moments(moment_i, g.q_i, j < nlocal ? stress[j] : nullptr, g.q_j, g.n, pf.total);
     if (evflag)
@@ -742,10 +737,6 @@ void PairMCA::compute_forces(int eflag, double dt)
                    -del[1], -del[2]);
   };
   for_each_neighbor_pair(visit, [&](int i) {
-    add_to(f[i], force_i);
-    add_to(torque[i], torque_i);
-    force_i.setZero();
-    torque_i.setZero();
     if (!stress_requested) return;
     for (int c = 0; c < 6; c++) stress[i][c] += moment_i[c], moment_i[c] = 0.0;
   });

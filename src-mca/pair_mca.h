@@ -142,7 +142,6 @@ class PairMCA : public Pair {
   struct PairGeometry {
     Vec3 n, dv, dv_t, dw;
     double r = 0.0, radsum = 0.0, q_i = 0.0, q_j = 0.0, pa_i = 0.0, pa_j = 0.0;
-    double inv_r = 0.0, inv_radsum = 0.0;    // 1/r, 1/(R_i + R_j)
     double rmin = 0.0, reff = 0.0;
   };
   // force on i (on j the opposite), its tangential part (torques), pair energy; of a bond
@@ -164,7 +163,7 @@ class PairMCA : public Pair {
   void report_unseen_bond();
   void compute_pressures(int eflag);
   void compute_forces(int eflag, double dt);
-  static inline void add_torques(Vec3 &torque_i, double *torque_j, const PairGeometry &g,
+  static inline void add_torques(double *torque_i, double *torque_j, const PairGeometry &g,
                                  const PairForce &pf);
   static inline void add_moments(double *sigma_i, double q_i, double *sigma_j, double q_j,
                                  const Vec3 &n, const Vec3 &force);

@@ -100,7 +100,7 @@ TEST(MCAForceTerms, DampingPowerIsNegative)
     EXPECT_NEAR(-fn.dot(dv), -eta_n * dv.dot(n) * dv.dot(n), 1e-14);
     const Vec3 dv_t = MCA::tangential_slip_velocity(dv, w_i, w_j, q_i, q_j, n);
     EXPECT_NEAR(dv_t.dot(n), 0.0, 1e-14);
-    const Vec3 ft = MCA::viscous_force(eta, 1.0 / r, dv_t);
+    const Vec3 ft = MCA::viscous_force(eta, r, dv_t);
     // power of the tangential force with the spins: contact-point velocities
     const Vec3 torque_i = MCA::contact_torque(q_i, n, ft),
                torque_j = MCA::contact_torque(q_j, n, ft);
@@ -142,9 +142,8 @@ TEST(MCAForceTerms, ShearHistoryRotationAndSpring)
     EXPECT_NEAR(gamma.norm(), before, 1e-14);
   }
   // the usual step: a history in the last tangent plane, the normal turned by a small angle
-  // (normal part x = (gamma.n)^2/|gamma|^2 from 1e-12 to 1e-3: below 1e-5 the series of
-  // 1/sqrt(1 - x), above it the square root); against the projection rescaled to the old norm
-  // in long double, to a few units of round-off
+  // (normal part (gamma.n)^2/|gamma|^2 from 1e-12 to 1e-3); against the projection rescaled
+  // to the old norm in long double, to a few units of round-off
   for (int trial = 0; trial < 40; trial++) {
     const Vec3 n_old = random_vector(rng).normalized();
     Vec3 gamma = random_vector(rng);
@@ -173,7 +172,7 @@ TEST(MCAForceTerms, ShearHistoryRotationAndSpring)
 
   // the spring as a function of the slip: F = -dE/ds on i when s is j's slip relative to i
   const double g = 2.5, r_ref = 1.1;
-  const Vec3 dv_t(0.3, -0.2, 0.0), gamma = MCA::shear_angle_rate(1.0 / r_ref, dv_t) * 0.01;
+  const Vec3 dv_t(0.3, -0.2, 0.0), gamma = MCA::shear_angle_rate(r_ref, dv_t) * 0.01;
   const Vec3 s = gamma * r_ref / 2.0;
   EXPECT_LT((s - 0.01 * dv_t).norm(), 1e-16);    // Gamma integrates (2 / r_ref) dv_t
   const double e = MCA::shear_energy(g, r_ref, gamma);
@@ -232,7 +231,7 @@ TEST(MCAForceTerms, VolumeForceIsEnergyGradient)
         MCA::automaton_pressure(chi, sum[b.i], m[b.i]) * MCA::volume_scale(radius[b.i]);
     const double pa_j =
         MCA::automaton_pressure(chi, sum[b.j], m[b.j]) * MCA::volume_scale(radius[b.j]);
-    const Vec3 f = MCA::volume_force(pa_i, pa_j, 1.0 / b.r0, n);
+    const Vec3 f = MCA::volume_force(pa_i, pa_j, b.r0, n);
     force[b.i] += f;
     force[b.j] -= f;
   }
